@@ -1,0 +1,118 @@
+using System.Numerics;
+
+namespace PathTracing;
+
+/// <summary>Along which image extent a camera's field of view is measured (Mitsuba's <c>fov_axis</c>).</summary>
+public enum FovAxis
+{
+    X,
+    Y,
+    Diagonal,
+    Smaller,
+    Larger,
+}
+
+/// <summary>
+/// A pinhole camera at <see cref="Position"/> looking at <see cref="Target"/>, with a field of view in
+/// degrees along <see cref="Axis"/>. It is Mitsuba's <c>perspective</c> sensor with a <c>lookat</c>
+/// transform: image x runs to the camera's right (Cross(forward, up)), image y runs down, and each
+/// pixel is sampled uniformly over its area (a box filter).
+/// </summary>
+public sealed class Camera
+{
+    public Vector3 Position { get; }
+    public Vector3 Target { get; }
+    public Vector3 Up { get; }
+    public float FovDegrees { get; }
+    public FovAxis Axis { get; }
+
+    public Camera(Vector3 position, Vector3 target, Vector3 up, float fovDegrees, FovAxis axis = FovAxis.X)
+    {
+        if (!(fovDegrees > 0 && fovDegrees < 180))
+            throw new ArgumentException($"camera: field of view {fovDegrees} must be between 0 and 180 degrees");
+        Vector3 forward = target - position;
+        if (!(forward.Length() > 0) || !float.IsFinite(forward.Length()))
+            throw new ArgumentException("camera: position and target must be distinct finite points");
+        if (!(Vector3.Cross(forward, up).Length() > 1e-12f * forward.Length() * up.Length()))
+            throw new ArgumentException("camera: the up vector is parallel to the viewing direction");
+        Position = position;
+        Target = target;
+        Up = up;
+        FovDegrees = fovDegrees;
+        Axis = axis;
+    }
+
+    public Vector3 Forward => Vector3.Normalize(Target - Position);
+    public Vector3 Right => Vector3.Normalize(Vector3.Cross(Forward, Up));
+
+    /// <summary>The camera moved by <paramref name="local"/> (x right, y up, z forward) in its own frame.</summary>
+    public Camera Moved(Vector3 local)
+    {
+        Vector3 right = Right, forward = Forward, up = Vector3.Cross(right, forward);
+        Vector3 delta = local.X * right + local.Y * up + local.Z * forward;
+        return new Camera(Position + delta, Target + delta, Up, FovDegrees, Axis);
+    }
+
+    /// <summary>The camera turned by <paramref name="yawDegrees"/> about its up vector and <paramref name="pitchDegrees"/> about its right.</summary>
+    public Camera Turned(float yawDegrees, float pitchDegrees)
+    {
+        Vector3 forward = Forward;
+        float distance = (Target - Position).Length();
+        Vector3 up = Vector3.Normalize(Up);
+        forward = Vector3.Transform(forward, Quaternion.CreateFromAxisAngle(up, -yawDegrees * MathF.PI / 180));
+        Vector3 right = Vector3.Normalize(Vector3.Cross(forward, up));
+        Vector3 pitched = Vector3.Transform(forward, Quaternion.CreateFromAxisAngle(right, pitchDegrees * MathF.PI / 180));
+        if (MathF.Abs(Vector3.Dot(pitched, up)) < 0.99f) forward = pitched;
+        return new Camera(Position, Position + forward * distance, Up, FovDegrees, Axis);
+    }
+
+    /// <summary>The precomputed ray generator for an image of <paramref name="width"/> by <paramref name="height"/> pixels.</summary>
+    public CameraView ForImage(int width, int height)
+    {
+        if (width <= 0 || height <= 0) throw new ArgumentException($"camera: image size {width}x{height} must be positive");
+        float aspect = (float)width / height;
+        float tanHalf = MathF.Tan(FovDegrees * MathF.PI / 360f);
+        float tanX = Axis switch
+        {
+            FovAxis.X => tanHalf,
+            FovAxis.Y => tanHalf * aspect,
+            FovAxis.Diagonal => tanHalf * aspect / MathF.Sqrt(1 + aspect * aspect),
+            FovAxis.Smaller => aspect >= 1 ? tanHalf * aspect : tanHalf,
+            _ => aspect >= 1 ? tanHalf : tanHalf * aspect,
+        };
+        float tanY = tanX / aspect;
+        Vector3 forward = Forward, right = Right, up = Vector3.Cross(right, forward);
+        return new CameraView(Position, forward, right * (2 * tanX / width), up * (-2 * tanY / height),
+            forward - right * tanX + up * tanY, width, height);
+    }
+}
+
+/// <summary>Generates primary rays for one image size; a small struct so the render loop allocates nothing.</summary>
+public readonly struct CameraView
+{
+    private readonly Vector3 position, pixelRight, pixelDown, topLeft;
+    public readonly int Width, Height;
+    public readonly Vector3 Forward;
+
+    internal CameraView(Vector3 position, Vector3 forward, Vector3 pixelRight, Vector3 pixelDown, Vector3 topLeft, int width, int height)
+    {
+        this.position = position;
+        Forward = forward;
+        this.pixelRight = pixelRight;
+        this.pixelDown = pixelDown;
+        this.topLeft = topLeft;
+        Width = width;
+        Height = height;
+    }
+
+    /// <summary>The ray through image position (<paramref name="x"/>, <paramref name="y"/>) in pixels from the top-left corner.</summary>
+    public Ray Generate(float x, float y) =>
+        new(position, Vector3.Normalize(topLeft + x * pixelRight + y * pixelDown), Ray.NoLimit);
+
+    /// <summary>The ray through a uniformly jittered point of pixel (<paramref name="px"/>, <paramref name="py"/>).</summary>
+    public Ray Generate(int px, int py, ref Rng rng)
+    {
+        float jx = rng.RandomFloat(), jy = rng.RandomFloat();
+        return Generate(px + jx, py + jy);
+    }
+}

@@ -1,0 +1,153 @@
+using System.Numerics;
+using System.Runtime.CompilerServices;
+
+namespace PathTracing;
+
+/// <summary>
+/// The slides' <c>RTTools</c>: constants, reflection, refraction and the Fresnel equations, and
+/// <see cref="DiffuseReflection"/>, the uniform hemisphere direction of slide 21. Each sampling
+/// routine states its probability density beside it.
+/// </summary>
+public static class RTTools
+{
+    public const float PI = MathF.PI;
+    public const float INVPI = 1f / MathF.PI;
+    public const float TWOPI = 2f * MathF.PI;
+    /// <summary>How far a new ray starts from the surface it leaves, so it does not hit that surface again.</summary>
+    public const float EPSILON = 1e-4f;
+
+    /// <summary>A colour with no energy: the slides' <c>BLACK</c>.</summary>
+    public static readonly Vector3 BLACK = Vector3.Zero;
+
+    /// <summary>
+    /// A direction uniformly distributed over the hemisphere around the unit normal <paramref name="N"/>
+    /// (slide 21). Its density is <see cref="DiffuseReflectionPdf"/> = 1 / (2 pi) per steradian, which is
+    /// why Method 1 multiplies by 2 pi.
+    /// </summary>
+    /// <remarks>The slide's <c>DiffuseReflection(N)</c> with the random stream passed by <c>ref</c>.</remarks>
+    public static Vector3 DiffuseReflection(Vector3 N, ref Rng rng)
+    {
+        float cosTheta = rng.RandomFloat();
+        float sinTheta = MathF.Sqrt(MathF.Max(0f, 1f - cosTheta * cosTheta));
+        float phi = TWOPI * rng.RandomFloat();
+        (float sinPhi, float cosPhi) = MathF.SinCos(phi);
+        return ToWorld(new Vector3(sinTheta * cosPhi, sinTheta * sinPhi, cosTheta), N);
+    }
+
+    /// <summary>The density of <see cref="DiffuseReflection"/>: 1 / (2 pi) over the hemisphere.</summary>
+    public const float DiffuseReflectionPdf = 1f / TWOPI;
+
+    /// <summary>
+    /// A direction over the hemisphere around <paramref name="N"/> with density cos(theta) / pi
+    /// (<see cref="CosineWeightedPdf"/>): importance sampling of the cosine in the rendering equation.
+    /// </summary>
+    public static Vector3 CosineWeightedDiffuseReflection(Vector3 N, ref Rng rng)
+    {
+        float r = MathF.Sqrt(rng.RandomFloat());
+        float phi = TWOPI * rng.RandomFloat();
+        (float sinPhi, float cosPhi) = MathF.SinCos(phi);
+        float x = r * cosPhi, y = r * sinPhi;
+        return ToWorld(new Vector3(x, y, MathF.Sqrt(MathF.Max(0f, 1f - x * x - y * y))), N);
+    }
+
+    /// <summary>The density of <see cref="CosineWeightedDiffuseReflection"/> for a direction at <paramref name="cosTheta"/>.</summary>
+    public static float CosineWeightedPdf(float cosTheta) => MathF.Max(0f, cosTheta) * INVPI;
+
+    /// <summary>A direction uniform over the whole sphere, density 1 / (4 pi).</summary>
+    public static Vector3 UniformSphere(ref Rng rng)
+    {
+        float z = 1f - 2f * rng.RandomFloat();
+        float r = MathF.Sqrt(MathF.Max(0f, 1f - z * z));
+        (float s, float c) = MathF.SinCos(TWOPI * rng.RandomFloat());
+        return new Vector3(r * c, r * s, z);
+    }
+
+    /// <summary>The density of <see cref="UniformSphere"/>.</summary>
+    public const float UniformSpherePdf = 1f / (4f * PI);
+
+    /// <summary>The mirror direction of <paramref name="D"/> about the unit normal <paramref name="N"/>: D - 2 (D.N) N.</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    public static Vector3 Reflect(Vector3 D, Vector3 N) => D - 2f * Vector3.Dot(D, N) * N;
+
+    /// <summary>
+    /// Snell's law: the direction of <paramref name="D"/> after it crosses from index <paramref name="n1"/> into
+    /// <paramref name="n2"/> through a surface with unit normal <paramref name="N"/> facing the incoming side.
+    /// Returns false on total internal reflection (no transmitted direction).
+    /// </summary>
+    public static bool Refract(Vector3 D, Vector3 N, float n1, float n2, out Vector3 T)
+    {
+        float eta = n1 / n2;
+        float cosI = -Vector3.Dot(D, N);
+        float k = 1f - eta * eta * (1f - cosI * cosI);
+        if (k < 0f)
+        {
+            T = default;
+            return false;
+        }
+        T = Vector3.Normalize(eta * D + (eta * cosI - MathF.Sqrt(k)) * N);
+        return true;
+    }
+
+    /// <summary>
+    /// The fraction of unpolarised light reflected at a smooth interface from index <paramref name="n1"/>
+    /// into <paramref name="n2"/>, for the cosine <paramref name="cosI"/> of the angle of incidence
+    /// (the Fresnel equations; slide 38). 1 past the critical angle (total internal reflection).
+    /// </summary>
+    public static float Fresnel(float cosI, float n1, float n2)
+    {
+        if (!Transmission(cosI, n1, n2, out float cosT))
+            return 1f;
+        float rs = (n1 * cosI - n2 * cosT) / (n1 * cosI + n2 * cosT);
+        float rp = (n2 * cosI - n1 * cosT) / (n2 * cosI + n1 * cosT);
+        return 0.5f * (rs * rs + rp * rp);
+    }
+
+    /// <summary>
+    /// The fraction of unpolarised power transmitted, from the Fresnel transmission amplitudes
+    /// (independent of <see cref="Fresnel"/>, so the two can be checked to add up to one).
+    /// </summary>
+    public static float FresnelTransmittance(float cosI, float n1, float n2)
+    {
+        if (!Transmission(cosI, n1, n2, out float cosT))
+            return 0f;
+        float ts = 2f * n1 * cosI / (n1 * cosI + n2 * cosT);
+        float tp = 2f * n1 * cosI / (n2 * cosI + n1 * cosT);
+        return (n2 * cosT) / (n1 * cosI) * 0.5f * (ts * ts + tp * tp);
+    }
+
+    private static bool Transmission(float cosI, float n1, float n2, out float cosT)
+    {
+        cosI = Math.Clamp(cosI, 0f, 1f);
+        float sinT = n1 / n2 * MathF.Sqrt(MathF.Max(0f, 1f - cosI * cosI));
+        if (sinT >= 1f)
+        {
+            cosT = 0f;
+            return false;
+        }
+        cosT = MathF.Sqrt(1f - sinT * sinT);
+        return true;
+    }
+
+    /// <summary>Two unit vectors that with <paramref name="N"/> form an orthonormal basis (Duff et al. 2017).</summary>
+    public static void Basis(Vector3 N, out Vector3 T, out Vector3 B)
+    {
+        float sign = MathF.CopySign(1f, N.Z);
+        float a = -1f / (sign + N.Z);
+        float b = N.X * N.Y * a;
+        T = new Vector3(1f + sign * N.X * N.X * a, sign * b, -sign * N.X);
+        B = new Vector3(b, sign + N.Y * N.Y * a, -N.Y);
+    }
+
+    /// <summary>Turns a direction given around +z into the same direction around <paramref name="N"/>.</summary>
+    public static Vector3 ToWorld(Vector3 local, Vector3 N)
+    {
+        Basis(N, out Vector3 T, out Vector3 B);
+        return local.X * T + local.Y * B + local.Z * N;
+    }
+
+    /// <summary>The largest of a colour's three channels.</summary>
+    public static float MaxComponent(Vector3 c) => MathF.Max(c.X, MathF.Max(c.Y, c.Z));
+
+    /// <summary>The luminance of a linear sRGB colour (Rec. 709 weights).</summary>
+    public static float Luminance(Vector3 c) => 0.2126f * c.X + 0.7152f * c.Y + 0.0722f * c.Z;
+}

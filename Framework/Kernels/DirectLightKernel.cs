@@ -1,0 +1,45 @@
+using System.Numerics;
+using static PathTracing.RTTools;
+
+namespace PathTracing.Kernels;
+
+/// <summary>
+/// What Method 1 and Method 2 share: they estimate direct light, the light that reaches the eye after
+/// exactly one bounce (Mitsuba's <c>direct</c> integrator computes the same). A primary ray that sees a
+/// light returns its emittance; one that sees a mirror or glass follows that one specular bounce and
+/// returns what it sees directly; one that sees a diffuse surface calls <see cref="DirectLight"/>, the
+/// part each slide writes out.
+/// </summary>
+public abstract class DirectLightKernel(Scene scene) : Kernel(scene)
+{
+    public sealed override Vector3 Sample(Ray ray, ref Rng rng)
+    {
+        Scene.Intersect(ref ray);
+        if (!ray.Hit) return Scene.environment;
+        Material material = Scene.GetMaterial(ray);
+        if (material.isLight) return Scene.Emittance(ray);
+        switch (material.ChooseLobe(rng.RandomFloat()))
+        {
+            case Lobe.Mirror:
+                if (ray.backFacing && !material.twoSided) return BLACK;
+                return material.albedo * LightSeenAlong(Scattering.Reflected(ray));
+            case Lobe.Dielectric:
+                return material.albedo * LightSeenAlong(Scattering.ThroughDielectric(ray, material, ref rng));
+        }
+        if (ray.backFacing && !material.twoSided) return BLACK;
+        return DirectLight(ray, material, ref rng);
+    }
+
+    /// <summary>
+    /// An estimate of the light reflected towards the eye at the diffuse hit of <paramref name="ray"/>
+    /// (<c>ray.t</c>, <c>ray.N</c> set; <c>I = ray.I</c>) coming straight from the lights.
+    /// </summary>
+    protected abstract Vector3 DirectLight(in Ray ray, Material material, ref Rng rng);
+
+    /// <summary>The light arriving along <paramref name="ray"/> straight from an emitter or the environment.</summary>
+    protected Vector3 LightSeenAlong(Ray ray)
+    {
+        Scene.Intersect(ref ray);
+        return Scene.Emittance(ray);
+    }
+}

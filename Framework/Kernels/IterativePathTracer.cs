@@ -1,0 +1,44 @@
+using System.Numerics;
+using static PathTracing.RTTools;
+
+namespace PathTracing.Kernels;
+
+/// <summary>
+/// The same path tracer as <see cref="PathTracer"/> written as a loop (slide 36's particle view): a
+/// throughput starts at one and is multiplied by what each surface lets through, until the particle
+/// reaches a light, leaves the scene or is absorbed. The same estimator, without recursion.
+/// </summary>
+[Kernel("pathtracer.iterative", "Path tracer as a loop with a throughput (slide 36)", Order = 4)]
+public class IterativePathTracer(Scene scene) : Kernel(scene)
+{
+    public override Vector3 Sample(Ray ray, ref Rng rng)
+    {
+        Vector3 throughput = Vector3.One;
+        for (int depth = 0; depth < PathTracer.MaxDepth; depth++)
+        {
+            Scene.Intersect(ref ray);
+            if (!ray.Hit) return throughput * Scene.environment;
+            Material material = Scene.GetMaterial(ray);
+            if (material.isLight) return throughput * Scene.Emittance(ray);
+            float survival = MathF.Min(1f, MaxComponent(material.albedo));
+            if (rng.RandomFloat() >= survival) return BLACK;
+            throughput *= material.albedo / survival;
+            switch (material.ChooseLobe(rng.RandomFloat()))
+            {
+                case Lobe.Mirror:
+                    if (ray.backFacing && !material.twoSided) return BLACK;
+                    ray = Scattering.Reflected(ray);
+                    continue;
+                case Lobe.Dielectric:
+                    ray = Scattering.ThroughDielectric(ray, material, ref rng);
+                    continue;
+            }
+            if (ray.backFacing && !material.twoSided) return BLACK;
+            Vector3 R = DiffuseReflection(ray.N, ref rng);
+            // BRDF (albedo / pi) times cos_i over the density 1 / (2 pi); the albedo is already in the throughput.
+            throughput *= 2.0f * Vector3.Dot(ray.N, R);
+            ray = new Ray(ray.I + R * EPSILON, R);
+        }
+        return BLACK;
+    }
+}

@@ -1,0 +1,53 @@
+using System.Numerics;
+using static PathTracing.RTTools;
+
+namespace PathTracing.Kernels;
+
+/// <summary>
+/// Method 2 (slides 17-20, listing on slide 22): direct light by sampling the lights' area. A random
+/// point on a random light; if it is visible, its radiance times the BRDF, the cosine at the surface
+/// and the light's solid angle A cos(theta_o) / dist^2, times the number of lights (the pick's 1 / lightCount).
+/// </summary>
+/// <remarks>
+/// A uniform environment has no area to sample; its light is gathered as Method 1 does, by one
+/// hemisphere direction that escapes the scene.
+/// </remarks>
+[Kernel("method2", "Method 2 (slide 22): direct light, light (area) sampling", Order = 2)]
+public class Method2(Scene scene) : DirectLightKernel(scene)
+{
+    protected override Vector3 DirectLight(in Ray ray, Material material, ref Rng rng)
+    {
+        Vector3 direct = Scene.lightCount > 0 ? AreaLight(ray, material, ref rng) : BLACK;
+        if (Scene.HasEnvironment) direct += EnvironmentLight(ray, material, ref rng);
+        return direct;
+    }
+
+    /// <summary>The listing of slide 22.</summary>
+    protected virtual Vector3 AreaLight(in Ray ray, Material material, ref Rng rng)
+    {
+        Vector3 I = ray.I;
+        // construct vector to random point on light
+        LightPoint light = Scene.RandomPointOnLight(ref rng);
+        Vector3 L = light.P - I;
+        float dist = L.Length();
+        L /= dist;
+        float cos_o = Vector3.Dot(-L, light.lightNormal);
+        float cos_i = Vector3.Dot(L, ray.N);
+        if ((cos_o <= 0) || (cos_i <= 0)) return BLACK;
+        // light is not behind surface point, trace shadow ray (IsOccluded: Intersect that stops at the first hit)
+        Ray r = new Ray(I + EPSILON * L, L, dist - 2 * EPSILON);
+        if (Scene.IsOccluded(r)) return Vector3.Zero;
+        // light is visible (V(p,p')=1); calculate transport
+        Vector3 BRDF = material.diffuse * INVPI;
+        float solidAngle = (cos_o * light.LIGHTAREA) / (dist * dist);
+        return BRDF * Scene.lightCount * light.lightColor * solidAngle * cos_i;
+    }
+
+    private Vector3 EnvironmentLight(in Ray ray, Material material, ref Rng rng)
+    {
+        Vector3 R = DiffuseReflection(ray.N, ref rng);
+        Ray toSky = new Ray(ray.I + R * EPSILON, R);
+        if (Scene.IsOccluded(toSky)) return BLACK;
+        return 2.0f * PI * material.diffuse * INVPI * Scene.environment * Vector3.Dot(R, ray.N);
+    }
+}

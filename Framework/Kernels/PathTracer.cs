@@ -1,0 +1,58 @@
+using System.Numerics;
+using static PathTracing.RTTools;
+
+namespace PathTracing.Kernels;
+
+/// <summary>
+/// The path tracer of slides 31, 37 and 38, recursive as on the slides: a ray that leaves the scene
+/// brings back the environment (black on the slides), a ray that hits a light its emittance; otherwise
+/// the path goes on, as a mirror, through glass, or in a random diffuse direction.
+/// </summary>
+/// <remarks>
+/// Unbiased at any depth: instead of a depth cap, each hit absorbs the path with probability
+/// 1 - albedo (slide 36's particle view; Russian roulette) and a surviving path's weight is divided
+/// by its survival probability. <see cref="MaxDepth"/> only guards against paths trapped for ever
+/// between perfect mirrors or inside glass.
+/// </remarks>
+[Kernel("pathtracer", "Path tracer (slides 31, 37, 38): diffuse, mirrors, glass; recursive", Order = 3)]
+public class PathTracer(Scene scene) : Kernel(scene)
+{
+    /// <summary>A safety limit far beyond any path the Russian roulette lets live in a normal scene.</summary>
+    public const int MaxDepth = 128;
+
+    public override Vector3 Sample(Ray ray, ref Rng rng) => Sample(ray, ref rng, 0);
+
+    protected Vector3 Sample(Ray ray, ref Rng rng, int depth)
+    {
+        // trace ray
+        Scene.Intersect(ref ray);
+        // terminate if ray left the scene
+        if (!ray.Hit) return Scene.environment;
+        Material material = Scene.GetMaterial(ray);
+        // terminate if we hit a light source
+        if (material.isLight) return Scene.Emittance(ray);
+        if (depth >= MaxDepth) return BLACK;
+        // absorb the particle with probability 1 - albedo (slide 36); survivors carry 1 / survival more
+        float survival = MathF.Min(1f, MaxComponent(material.albedo));
+        if (rng.RandomFloat() >= survival) return BLACK;
+        // surface interaction
+        switch (material.ChooseLobe(rng.RandomFloat()))
+        {
+            case Lobe.Mirror:
+                if (ray.backFacing && !material.twoSided) return BLACK;
+                // continue in fixed direction
+                return material.albedo * Sample(Scattering.Reflected(ray), ref rng, depth + 1) / survival;
+            case Lobe.Dielectric:
+                return material.albedo * Sample(Scattering.ThroughDielectric(ray, material, ref rng), ref rng, depth + 1) / survival;
+        }
+        if (ray.backFacing && !material.twoSided) return BLACK;
+        // continue in random direction
+        Vector3 I = ray.I;
+        Vector3 R = DiffuseReflection(ray.N, ref rng);
+        Ray newRay = new Ray(I + R * EPSILON, R);
+        // update throughput
+        Vector3 BRDF = material.albedo / PI;
+        Vector3 Ei = Sample(newRay, ref rng, depth + 1) * Vector3.Dot(ray.N, R); // irradiance
+        return PI * 2.0f * BRDF * Ei / survival;
+    }
+}

@@ -1,0 +1,85 @@
+using System.Numerics;
+
+namespace PathTracing;
+
+/// <summary>
+/// A surface's material, with the members the slides read: <c>albedo</c> (also <c>diffuse</c>),
+/// <c>emittance</c>, <c>isLight</c>, <c>isMirror</c>. As in the lecturer's template, one random number
+/// picks what a surface does at each hit: a mirror reflection with probability <see cref="reflectivity"/>,
+/// a dielectric interaction with probability <see cref="refractivity"/>, and diffuse reflection otherwise
+/// (slide 37: "what happens if a material is only half reflective?").
+/// </summary>
+public sealed class Material
+{
+    /// <summary>The diffuse colour, and the tint of the mirror or the glass (slide 37: a red mirror).</summary>
+    public Vector3 albedo { get; init; }
+    /// <summary>Radiance emitted from the front side; non-zero makes the surface a light.</summary>
+    public Vector3 emittance { get; init; }
+    /// <summary>Probability that a hit reflects as a perfect mirror, in [0, 1].</summary>
+    public float reflectivity { get; init; }
+    /// <summary>Probability that a hit reflects or refracts as a smooth dielectric, in [0, 1 - reflectivity].</summary>
+    public float refractivity { get; init; }
+    /// <summary>Index of refraction inside the dielectric relative to outside (int_ior / ext_ior).</summary>
+    public float ior { get; init; } = 1.5f;
+    /// <summary>When false, the back of the surface reflects nothing (Mitsuba's one-sided BSDFs).</summary>
+    public bool twoSided { get; init; } = true;
+    /// <summary>A name for the window's readout and for error messages.</summary>
+    public string Name { get; init; } = "material";
+
+    /// <summary>The diffuse colour under the name slide 21 uses (<c>material.diffuse * INVPI</c>).</summary>
+    public Vector3 diffuse => albedo;
+    /// <summary>True when the surface emits light (slide 31: <c>material.isLight</c>).</summary>
+    public bool isLight => emittance != Vector3.Zero;
+    /// <summary>True for a pure mirror (slide 37: <c>material.isMirror</c>).</summary>
+    public bool isMirror => reflectivity >= 1f;
+    /// <summary>The probability of diffuse reflection: what is left after mirror and dielectric.</summary>
+    public float diffuseProbability => MathF.Max(0f, 1f - reflectivity - refractivity);
+
+    /// <summary>Picks what the surface does for one uniform random number <paramref name="r"/> in [0, 1).</summary>
+    public Lobe ChooseLobe(float r)
+    {
+        if (r < reflectivity) return Lobe.Mirror;
+        if (r < reflectivity + refractivity) return Lobe.Dielectric;
+        return Lobe.Diffuse;
+    }
+
+    public static Material Diffuse(Vector3 albedo, string name = "diffuse") => new() { albedo = albedo, Name = name };
+
+    public static Material Light(Vector3 emittance, string name = "light") => new() { emittance = emittance, Name = name };
+
+    /// <summary>A mirror reflecting <paramref name="tint"/> of the light (white: a perfect mirror; red: slide 37's red mirror).</summary>
+    public static Material Mirror(Vector3 tint, string name = "mirror") => new() { albedo = tint, reflectivity = 1f, Name = name };
+
+    /// <summary>A surface that is a mirror with probability <paramref name="reflectivity"/> and diffuse otherwise.</summary>
+    public static Material PartialMirror(Vector3 albedo, float reflectivity, string name = "partial mirror") =>
+        new() { albedo = albedo, reflectivity = reflectivity, Name = name };
+
+    /// <summary>Clear glass (or water, diamond) of the given index of refraction (slide 38).</summary>
+    public static Material Glass(float ior = 1.5f, string name = "glass") =>
+        new() { albedo = Vector3.One, refractivity = 1f, ior = ior, Name = name };
+
+    /// <summary>Checks the values, so a wrong scene fails when built rather than rendering a wrong picture.</summary>
+    public void Validate()
+    {
+        if (!IsFinite(albedo) || albedo.X < 0 || albedo.Y < 0 || albedo.Z < 0)
+            throw new ArgumentException($"material '{Name}': albedo {albedo} must be finite and not negative");
+        if (!IsFinite(emittance) || emittance.X < 0 || emittance.Y < 0 || emittance.Z < 0)
+            throw new ArgumentException($"material '{Name}': emittance {emittance} must be finite and not negative");
+        if (!(reflectivity >= 0 && refractivity >= 0 && reflectivity + refractivity <= 1.0001f))
+            throw new ArgumentException($"material '{Name}': reflectivity {reflectivity} and refractivity {refractivity} must be probabilities adding up to at most 1");
+        if (!(ior > 0) || !float.IsFinite(ior))
+            throw new ArgumentException($"material '{Name}': index of refraction {ior} must be positive");
+    }
+
+    private static bool IsFinite(Vector3 v) => float.IsFinite(v.X) && float.IsFinite(v.Y) && float.IsFinite(v.Z);
+
+    public override string ToString() => Name;
+}
+
+/// <summary>What a surface does at one hit.</summary>
+public enum Lobe
+{
+    Diffuse,
+    Mirror,
+    Dielectric,
+}

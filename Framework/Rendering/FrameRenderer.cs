@@ -1,0 +1,78 @@
+using System.Numerics;
+using PathTracing.Kernels;
+
+namespace PathTracing.Rendering;
+
+/// <summary>What to render into an accumulator, and how.</summary>
+public sealed record RenderSettings
+{
+    /// <summary>The seed every random stream derives from, with the sample index and the pixel.</summary>
+    public uint Seed { get; init; } = 1;
+    /// <summary>Samples per pixel per frame (the slides take one).</summary>
+    public int SamplesPerFrame { get; init; } = 1;
+    /// <summary>Threads to render with; -1 for all cores. The image does not depend on it.</summary>
+    public int MaxThreads { get; init; } = -1;
+    /// <summary>The columns to render, [first, end); the rest of the accumulator is left alone (the window's split screen).</summary>
+    public int FirstColumn { get; init; }
+    public int EndColumn { get; init; } = int.MaxValue;
+}
+
+/// <summary>
+/// Renders frames into an <see cref="Accumulator"/> on all cores. A pixel's samples come from random
+/// streams keyed by (seed, sample index, pixel), and a pixel is only ever written by the thread
+/// rendering its row, so the image is the same bytes whatever the number of threads.
+/// </summary>
+public static class FrameRenderer
+{
+    /// <summary>
+    /// Adds <see cref="RenderSettings.SamplesPerFrame"/> samples to every pixel and returns the number of
+    /// rays traced. A cancelled frame throws <see cref="OperationCanceledException"/> and leaves the
+    /// accumulator to be reset.
+    /// </summary>
+    public static long RenderFrame(IKernel kernel, Camera camera, Accumulator accumulator, RenderSettings settings,
+        CancellationToken cancel = default)
+    {
+        CameraView view = camera.ForImage(accumulator.Width, accumulator.Height);
+        int firstColumn = Math.Clamp(settings.FirstColumn, 0, accumulator.Width);
+        int endColumn = Math.Clamp(settings.EndColumn, firstColumn, accumulator.Width);
+        int spp = Math.Max(1, settings.SamplesPerFrame);
+        uint firstSample = (uint)accumulator.SamplesPerPixel;
+        long rays = 0;
+        var options = new ParallelOptions { MaxDegreeOfParallelism = settings.MaxThreads, CancellationToken = cancel };
+        Parallel.For(0, accumulator.Height, options, () => 0L, (y, _, raysOnThread) =>
+        {
+            long before = RayCounter.Count;
+            for (int x = firstColumn; x < endColumn; x++)
+            {
+                int pixel = y * accumulator.Width + x;
+                for (int s = 0; s < spp; s++)
+                {
+                    var rng = new Rng(settings.Seed, firstSample + (uint)s, (uint)pixel);
+                    Ray ray = view.Generate(x, y, ref rng);
+                    accumulator.Add(pixel, kernel.Sample(ray, ref rng));
+                }
+            }
+            return raysOnThread + (RayCounter.Count - before);
+        }, raysOnThread => Interlocked.Add(ref rays, raysOnThread));
+        accumulator.CompleteFrame(spp);
+        return rays;
+    }
+
+    /// <summary>Renders <paramref name="samplesPerPixel"/> samples per pixel into a new accumulator (tests, the command line).</summary>
+    public static Accumulator Render(IKernel kernel, Camera camera, int width, int height, int samplesPerPixel,
+        uint seed = 1, int maxThreads = -1)
+    {
+        var accumulator = new Accumulator(width, height);
+        var settings = new RenderSettings { Seed = seed, MaxThreads = maxThreads, SamplesPerFrame = 1 };
+        for (int i = 0; i < samplesPerPixel; i++) RenderFrame(kernel, camera, accumulator, settings);
+        return accumulator;
+    }
+
+    /// <summary>The radiance of one sample through image point (x, y), for probing a kernel.</summary>
+    public static Vector3 SamplePixel(IKernel kernel, Camera camera, int width, int height, int x, int y, uint seed, uint sample)
+    {
+        var rng = new Rng(seed, sample, (uint)(y * width + x));
+        Ray ray = camera.ForImage(width, height).Generate(x, y, ref rng);
+        return kernel.Sample(ray, ref rng);
+    }
+}

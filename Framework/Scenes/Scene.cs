@@ -1,0 +1,229 @@
+using System.Numerics;
+using System.Runtime.CompilerServices;
+using PathTracing.Acceleration;
+
+namespace PathTracing;
+
+/// <summary>One object of a scene: a shape and its material. Its index in <see cref="Scene.Objects"/> is its <c>objIdx</c>.</summary>
+public sealed record SceneObject(Shape Shape, Material Material, string Name);
+
+/// <summary>
+/// The slides' <c>Scene</c>: objects, lights and a camera, with <see cref="Intersect"/> (the nearest
+/// hit, through a BVH), <see cref="IsOccluded"/> (any hit, for shadow rays) and
+/// <see cref="RandomPointOnLight"/> for Method 2. Add objects, then the first kernel built on the
+/// scene calls <see cref="Prepare"/>; after that the scene is read-only and safe to share between threads.
+/// </summary>
+public sealed class Scene
+{
+    private readonly List<SceneObject> objects = new();
+    private readonly object prepareLock = new();
+    private volatile bool prepared;
+
+    private Bvh bvh = null!;
+    private PrimitiveInfo[] infos = [];
+    private Vector3[] cornerNormals = [];
+    private (Vector3 N, float d, int objIdx, int material)[] planes = [];
+    private Material[] materials = [];
+    private int[] lights = [];
+    private float[] lightAreas = [];
+
+    public Scene(string name) => Name = name;
+
+    /// <summary>The scene's name, as the registry and the command line know it.</summary>
+    public string Name { get; }
+    public Camera Camera { get; set; } = new(new Vector3(0, 0, 5), Vector3.Zero, Vector3.UnitY, 45);
+    /// <summary>Radiance arriving from every direction that misses the scene (Mitsuba's <c>constant</c> emitter); black by default.</summary>
+    public Vector3 environment { get; set; }
+    public int DefaultWidth { get; set; } = 640;
+    public int DefaultHeight { get; set; } = 360;
+    public int DefaultSamplesPerPixel { get; set; } = 64;
+    /// <summary>The kernel the scene is meant for (a scene file's integrator), or null for the registry's default.</summary>
+    public string? DefaultKernel { get; set; }
+    /// <summary>Where the scene came from (a file path or "built in"), for messages.</summary>
+    public string Source { get; set; } = "built in";
+
+    public IReadOnlyList<SceneObject> Objects => objects;
+
+    /// <summary>Adds an object and returns its <c>objIdx</c>.</summary>
+    public int Add(Shape shape, Material material, string? name = null)
+    {
+        if (prepared) throw new InvalidOperationException($"scene '{Name}': objects cannot be added after rendering started");
+        material.Validate();
+        objects.Add(new SceneObject(shape, material, name ?? shape.ToString()));
+        return objects.Count - 1;
+    }
+
+    /// <summary>How many area lights the scene has (slide 22's <c>lightCount</c>).</summary>
+    public int lightCount => lights.Length;
+
+    /// <summary>True when an environment gives light to rays that leave the scene.</summary>
+    public bool HasEnvironment => environment != Vector3.Zero;
+
+    /// <summary>Number of primitives (triangles, quads, spheres) in the BVH.</summary>
+    public int PrimitiveCount => bvh?.Primitives.Length ?? 0;
+
+    /// <summary>Builds the BVH and the light list. Idempotent and thread-safe; kernels call it when they are made.</summary>
+    public Scene Prepare()
+    {
+        if (prepared) return this;
+        lock (prepareLock)
+        {
+            if (prepared) return this;
+            var sink = new PrimitiveSink();
+            materials = new Material[objects.Count];
+            for (int i = 0; i < objects.Count; i++)
+            {
+                sink.ObjIdx = i;
+                sink.Material = i;
+                materials[i] = objects[i].Material;
+                objects[i].Shape.AppendTo(sink);
+            }
+            bvh = new Bvh(System.Runtime.InteropServices.CollectionsMarshal.AsSpan(sink.Primitives));
+            infos = new PrimitiveInfo[bvh.Primitives.Length];
+            for (int i = 0; i < infos.Length; i++) infos[i] = sink.Infos[bvh.Order[i]];
+            cornerNormals = sink.CornerNormals.ToArray();
+            planes = sink.Planes.ToArray();
+            var lightList = new List<int>();
+            for (int i = 0; i < infos.Length; i++)
+                if (materials[infos[i].Material].isLight) lightList.Add(i);
+            foreach (var plane in planes)
+                if (materials[plane.material].isLight)
+                    throw new InvalidOperationException($"scene '{Name}': an infinite plane cannot be a light (it has no finite area to sample)");
+            lights = lightList.ToArray();
+            lightAreas = lights.Select(i => bvh.Primitives[i].Area).ToArray();
+            prepared = true;
+        }
+        return this;
+    }
+
+    /// <summary>
+    /// Finds the nearest surface along <paramref name="ray"/> closer than <c>ray.t</c>: shortens <c>t</c>
+    /// to it and sets <c>objIdx</c>, <c>N</c> (facing the ray) and <c>backFacing</c>. <c>objIdx</c> stays
+    /// <c>-1</c> when nothing is hit (slide 21's <c>Scene.Intersect(ray)</c>).
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    public void Intersect(ref Ray ray)
+    {
+        RayCounter.Count++;
+        int planeHit = -1;
+        for (int i = 0; i < planes.Length; i++)
+        {
+            float denom = Vector3.Dot(planes[i].N, ray.D);
+            if (denom == 0) continue;
+            float t = -(Vector3.Dot(planes[i].N, ray.O) + planes[i].d) / denom;
+            if (t > 0 && t < ray.t)
+            {
+                ray.t = t;
+                planeHit = i;
+            }
+        }
+        if (bvh.Intersect(ref ray))
+        {
+            ref PrimitiveInfo info = ref infos[ray.primIdx];
+            ray.objIdx = info.ObjIdx;
+            Vector3 geometric = bvh.Primitives[ray.primIdx].Kind == PrimitiveKind.Sphere
+                ? Vector3.Normalize(ray.I - bvh.Primitives[ray.primIdx].A)
+                : info.Normal;
+            Vector3 shading = geometric;
+            if (info.CornerNormals >= 0)
+            {
+                float w = 1 - ray.u - ray.v;
+                shading = Vector3.Normalize(w * cornerNormals[info.CornerNormals] + ray.u * cornerNormals[info.CornerNormals + 1]
+                    + ray.v * cornerNormals[info.CornerNormals + 2]);
+            }
+            SetNormal(ref ray, geometric, shading);
+        }
+        else if (planeHit >= 0)
+        {
+            ray.objIdx = planes[planeHit].objIdx;
+            ray.primIdx = -1;
+            SetNormal(ref ray, planes[planeHit].N, planes[planeHit].N);
+        }
+    }
+
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static void SetNormal(ref Ray ray, Vector3 geometric, Vector3 shading)
+    {
+        // Which side was hit is decided by the true surface; the normal the kernels see faces the ray.
+        ray.backFacing = Vector3.Dot(geometric, ray.D) > 0;
+        ray.N = ray.backFacing ? -shading : shading;
+    }
+
+    /// <summary>True when something lies on the ray closer than <c>ray.t</c>: the shadow-ray test, which stops at the first hit.</summary>
+    public bool IsOccluded(in Ray ray)
+    {
+        RayCounter.Count++;
+        for (int i = 0; i < planes.Length; i++)
+        {
+            float denom = Vector3.Dot(planes[i].N, ray.D);
+            if (denom == 0) continue;
+            float t = -(Vector3.Dot(planes[i].N, ray.O) + planes[i].d) / denom;
+            if (t > 0 && t < ray.t) return true;
+        }
+        return bvh.IsOccluded(ray.O, ray.D, ray.t);
+    }
+
+    /// <summary>The material of the object a ray hit (the ray must have hit something).</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    public Material GetMaterial(in Ray ray) => materials[ray.objIdx];
+
+    /// <summary>The material of object <paramref name="objIdx"/>.</summary>
+    public Material GetMaterial(int objIdx) => materials[objIdx];
+
+    /// <summary>
+    /// The radiance a ray brings back from where it ended, with no further bounce: a light's emittance
+    /// if it hit a light's front, the environment if it left the scene, black otherwise.
+    /// </summary>
+    public Vector3 Emittance(in Ray ray)
+    {
+        if (ray.objIdx == -1) return environment;
+        Material m = materials[ray.objIdx];
+        return m.isLight && !ray.backFacing ? m.emittance : Vector3.Zero;
+    }
+
+    /// <summary>
+    /// Picks one of the <see cref="lightCount"/> lights uniformly at random and a point uniformly on
+    /// its area (slide 22's <c>Scene.RandomPointOnLight()</c>). The pick has probability 1 / lightCount,
+    /// which is why slide 22 multiplies by <c>lightCount</c>; the point has density 1 / LIGHTAREA.
+    /// Call only when <see cref="lightCount"/> is not zero.
+    /// </summary>
+    public LightPoint RandomPointOnLight(ref Rng rng)
+    {
+        int pick = rng.NextInt(lights.Length);
+        int prim = lights[pick];
+        ref Primitive p = ref bvh.Primitives[prim];
+        ref PrimitiveInfo info = ref infos[prim];
+        float r1 = rng.RandomFloat(), r2 = rng.RandomFloat();
+        Vector3 point, normal;
+        switch (p.Kind)
+        {
+            case PrimitiveKind.Sphere:
+                float z = 1 - 2 * r1, s = MathF.Sqrt(MathF.Max(0, 1 - z * z));
+                (float sinPhi, float cosPhi) = MathF.SinCos(RTTools.TWOPI * r2);
+                normal = new Vector3(s * cosPhi, s * sinPhi, z);
+                point = p.A + MathF.Sqrt(p.RadiusSquared) * normal;
+                break;
+            case PrimitiveKind.Quad:
+                point = p.A + r1 * p.E1 + r2 * p.E2;
+                normal = info.Normal;
+                break;
+            default:
+                float su = MathF.Sqrt(r1);
+                point = p.A + su * (1 - r2) * p.E1 + su * r2 * p.E2;
+                normal = info.Normal;
+                break;
+        }
+        return new LightPoint(point, normal, lightAreas[pick], materials[info.Material].emittance, info.ObjIdx);
+    }
+
+    public override string ToString() => Name;
+}
+
+/// <summary>Counts rays traced on the current thread, for rays-per-second figures.</summary>
+public static class RayCounter
+{
+    [ThreadStatic] internal static long Count;
+
+    /// <summary>Rays traced so far on the calling thread.</summary>
+    public static long OnThisThread => Count;
+}
