@@ -23,7 +23,7 @@ internal sealed class Bvh
     private const int Bins = 12;
     private const int MaxLeafSize = 4;
     private const float TraversalCost = 1f;
-    private const float IntersectionCost = 1f;
+    private const float IntersectionCost = 2f;
     /// <summary>Deep enough for any tree this builder makes: a split always separates centroids.</summary>
     internal const int StackSize = 64;
 
@@ -185,13 +185,23 @@ internal sealed class Bvh
     }
 
     /// <summary>The entry distance of the ray into a node's box, or +infinity when it misses or is past <paramref name="tMax"/>.</summary>
+    /// <remarks>The slab test, in scalar arithmetic for the same reason as <see cref="Primitive.Intersect"/>.</remarks>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    internal static float IntersectBox(in BvhNode node, Vector3 O, Vector3 invD, float tMax)
+    internal static float IntersectBox(in BvhNode node, in Vector3 O, in Vector3 invD, float tMax)
     {
-        Vector3 t1 = (node.Min - O) * invD, t2 = (node.Max - O) * invD;
-        Vector3 tNear = Vector3.Min(t1, t2), tFar = Vector3.Max(t1, t2);
-        float near = MathF.Max(MathF.Max(tNear.X, tNear.Y), MathF.Max(tNear.Z, 0f));
-        float far = MathF.Min(MathF.Min(tFar.X, tFar.Y), MathF.Min(tFar.Z, tMax));
+        // MinNative/MaxNative are the processor's min and max; MathF.Min and Max add IEEE NaN and signed-zero
+        // handling that costs three instructions each here. A NaN (a zero direction component on a box face)
+        // drops out of the comparisons either way.
+        float tx1 = (node.Min.X - O.X) * invD.X, tx2 = (node.Max.X - O.X) * invD.X;
+        float near = float.MinNative(tx1, tx2), far = float.MaxNative(tx1, tx2);
+        float ty1 = (node.Min.Y - O.Y) * invD.Y, ty2 = (node.Max.Y - O.Y) * invD.Y;
+        near = float.MaxNative(near, float.MinNative(ty1, ty2));
+        far = float.MinNative(far, float.MaxNative(ty1, ty2));
+        float tz1 = (node.Min.Z - O.Z) * invD.Z, tz2 = (node.Max.Z - O.Z) * invD.Z;
+        near = float.MaxNative(near, float.MinNative(tz1, tz2));
+        far = float.MinNative(far, float.MaxNative(tz1, tz2));
+        near = float.MaxNative(near, 0f);
+        far = float.MinNative(far, tMax);
         return near <= far ? near : float.PositiveInfinity;
     }
 
@@ -205,7 +215,7 @@ internal sealed class Bvh
         bool hit = false;
         BvhNode[] nodes = Nodes;
         Primitive[] prims = Primitives;
-        if (IntersectBox(in nodes[0], O, invD, ray.t) == float.PositiveInfinity) return false;
+        if (IntersectBox(in nodes[0], in O, in invD, ray.t) == float.PositiveInfinity) return false;
         while (true)
         {
             ref BvhNode node = ref nodes[nodeIndex];
@@ -213,7 +223,7 @@ internal sealed class Bvh
             {
                 for (int i = node.LeftFirst, end = node.LeftFirst + node.Count; i < end; i++)
                 {
-                    float t = prims[i].Intersect(O, D, ray.t, out float u, out float v);
+                    float t = prims[i].Intersect(in O, in D, ray.t, out float u, out float v);
                     if (t < ray.t)
                     {
                         ray.t = t;
@@ -228,8 +238,8 @@ internal sealed class Bvh
                 continue;
             }
             int near = node.LeftFirst, far = near + 1;
-            float dNear = IntersectBox(in nodes[near], O, invD, ray.t);
-            float dFar = IntersectBox(in nodes[far], O, invD, ray.t);
+            float dNear = IntersectBox(in nodes[near], in O, in invD, ray.t);
+            float dFar = IntersectBox(in nodes[far], in O, in invD, ray.t);
             if (dFar < dNear)
             {
                 (near, far) = (far, near);
@@ -259,11 +269,11 @@ internal sealed class Bvh
         while (sp > 0)
         {
             ref BvhNode node = ref nodes[stack[--sp]];
-            if (IntersectBox(in node, O, invD, tMax) == float.PositiveInfinity) continue;
+            if (IntersectBox(in node, in O, in invD, tMax) == float.PositiveInfinity) continue;
             if (node.IsLeaf)
             {
                 for (int i = node.LeftFirst, end = node.LeftFirst + node.Count; i < end; i++)
-                    if (prims[i].Intersect(O, D, tMax, out _, out _) < tMax) return true;
+                    if (prims[i].Intersect(in O, in D, tMax, out _, out _) < tMax) return true;
                 continue;
             }
             stack[sp++] = node.LeftFirst + 1;
