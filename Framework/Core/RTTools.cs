@@ -108,8 +108,8 @@ public static class RTTools
     /// </summary>
     public static float FresnelTransmittance(float cosI, float n1, float n2)
     {
-        if (!Transmission(cosI, n1, n2, out float cosT))
-            return 0f;
+        if (cosI <= 0f || !Transmission(cosI, n1, n2, out float cosT))
+            return 0f; // grazing incidence transmits nothing
         float ts = 2f * n1 * cosI / (n1 * cosI + n2 * cosT);
         float tp = 2f * n1 * cosI / (n2 * cosI + n1 * cosT);
         return (n2 * cosT) / (n1 * cosI) * 0.5f * (ts * ts + tp * tp);

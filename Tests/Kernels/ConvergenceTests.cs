@@ -1,0 +1,108 @@
+using System.Numerics;
+using PathTracing.Imaging;
+using PathTracing.Kernels;
+using PathTracing.Rendering;
+using PathTracing.Scenes.BuiltIn;
+
+namespace PathTracing.Tests.Kernels;
+
+/// <summary>Slides 19-27: the two direct-light estimators agree in the limit, and light sampling gets there much faster.</summary>
+public class ConvergenceTests(ITestOutputHelper output)
+{
+    /// <summary>
+    /// Slide 27, observation 1: "the light sampling estimator is much better than the hemisphere estimator".
+    /// At equal samples per pixel on cornell, the noise of each method is its mean squared error against
+    /// Mitsuba's converged direct-light image, over the pixels that see a diffuse surface (reference below 1:
+    /// the light and its outline are excluded, where both methods share the same pixel-area noise). Measured:
+    /// Method 1's error is about 200 times Method 2's at 16 spp; the assertion asks for 50, so only a real loss
+    /// of the advantage fails it. (Per-pixel sample variances are no good here: at low spp Method 1 has not yet
+    /// drawn its rare light hits in many pixels and reports no variance at all there.)
+    /// </summary>
+    [Fact]
+    public void Method2_has_far_lower_variance_than_Method1_at_equal_samples()
+    {
+        Scene scene = Cornell.Create();
+        const int spp = 16;
+        Image reference = TestData.Reference("cbox-boxes.direct.pfm");
+        Image m1 = FrameRenderer.Render(new Method1(scene), scene.Camera, reference.Width, reference.Height, spp, seed: 3).ToImage();
+        Image m2 = FrameRenderer.Render(new Method2(scene), scene.Camera, reference.Width, reference.Height, spp, seed: 3).ToImage();
+        double e1 = 0, e2 = 0;
+        for (int i = 0; i < reference.Pixels.Length; i++)
+        {
+            if (reference.Pixels[i] >= 1) continue;
+            e1 += Square(m1.Pixels[i] - reference.Pixels[i]);
+            e2 += Square(m2.Pixels[i] - reference.Pixels[i]);
+        }
+        double ratio = e1 / e2;
+        output.WriteLine($"mean squared error Method1 / Method2 on cornell at {spp} spp: {ratio:F1}");
+        Assert.True(ratio > 50, $"Method 1's squared error is only {ratio:F1} times Method 2's");
+    }
+
+    private static double Square(double x) => x * x;
+
+    /// <summary>
+    /// Slide 22's weighting by <c>lightCount</c>: with two lights of different sizes and colours, Method 2
+    /// (one light picked at random, times lightCount) converges to what Method 1 finds by searching the
+    /// hemisphere. The scene: a floor under a large dim light and a small bright one; pixel blocks of both
+    /// renders are compared with their combined standard errors, |z| &lt; 5 for each of 64 blocks.
+    /// </summary>
+    [Fact]
+    public void Method2_converges_to_the_same_radiance_as_Method1_with_several_lights()
+    {
+        Scene scene = TwoLights();
+        const int size = 32;
+        Accumulator a = FrameRenderer.Render(new Method1(scene), scene.Camera, size, size, 1024, seed: 5);
+        Accumulator b = FrameRenderer.Render(new Method2(scene), scene.Camera, size, size, 256, seed: 6);
+        double worst = LargestBlockZ(a, b);
+        output.WriteLine($"largest block |z| between Method 1 and Method 2 with two lights: {worst:F2}");
+        Assert.True(worst < 5, $"a block differs by {worst:F1} standard errors");
+        Assert.True(b.MeanRadiance() > 0.05, "the floor is lit");
+    }
+
+    [Fact]
+    public void Method2_without_the_light_count_fails_the_same_comparison()
+    {
+        Scene scene = TwoLights();
+        const int size = 32;
+        Accumulator a = FrameRenderer.Render(new Method1(scene), scene.Camera, size, size, 1024, seed: 5);
+        Accumulator b = FrameRenderer.Render(new Method2WithoutLightCount(scene), scene.Camera, size, size, 256, seed: 6);
+        double worst = LargestBlockZ(a, b);
+        Assert.True(worst > 5, $"forgetting lightCount halves the light, yet the largest block |z| is only {worst:F1}");
+    }
+
+    private static double LargestBlockZ(Accumulator a, Accumulator b)
+    {
+        double worst = 0;
+        for (int by = 0; by < a.Height / 4; by++)
+        {
+            for (int bx = 0; bx < a.Width / 4; bx++)
+            {
+                double ma = 0, mb = 0, va = 0, vb = 0;
+                for (int y = 4 * by; y < 4 * by + 4; y++)
+                    for (int x = 4 * bx; x < 4 * bx + 4; x++)
+                    {
+                        ma += a.Average(x, y).Y / 16;
+                        mb += b.Average(x, y).Y / 16;
+                        va += a.VarianceOfMean(x, y).Y / 256;
+                        vb += b.VarianceOfMean(x, y).Y / 256;
+                    }
+                worst = Math.Max(worst, Math.Abs(ma - mb) / Math.Sqrt(va + vb + 1e-12));
+            }
+        }
+        return worst;
+    }
+
+    private static Scene TwoLights()
+    {
+        var scene = new Scene("two lights")
+        {
+            Camera = new Camera(new Vector3(0, 3, 3), new Vector3(0, 0, 0), Vector3.UnitY, 50),
+        };
+        scene.Add(new Rectangle(new Vector3(-2, 0, 2), new Vector3(4, 0, 0), new Vector3(0, 0, -4)), Material.Diffuse(new Vector3(0.8f)));
+        // Lights facing down: Cross(x, z) = -y.
+        scene.Add(new Rectangle(new Vector3(-1.5f, 1.5f, -1), new Vector3(1.2f, 0, 0), new Vector3(0, 0, 1.2f)), Material.Light(new Vector3(2, 2, 3)));
+        scene.Add(new Rectangle(new Vector3(0.8f, 1.0f, 0.5f), new Vector3(0.3f, 0, 0), new Vector3(0, 0, 0.3f)), Material.Light(new Vector3(30, 20, 10)));
+        return scene;
+    }
+
+}

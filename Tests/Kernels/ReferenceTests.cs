@@ -1,0 +1,83 @@
+using PathTracing.Kernels;
+using PathTracing.Rendering;
+using PathTracing.Scenes.BuiltIn;
+using PathTracing.Statistics;
+
+namespace PathTracing.Tests.Kernels;
+
+/// <summary>
+/// The C# <c>cornell</c> scene against Mitsuba 3's converged renders of cbox-boxes.xml (8192 spp):
+/// <c>direct</c> for Method 1 and Method 2, <c>path</c> for the path tracers. The comparison is
+/// <see cref="ImageComparison.Compare(Accumulator, Imaging.Image, int, int, double)"/>: 8x8 block means
+/// per channel as z-scores against the render's own standard errors; a correct kernel gives a mean z^2
+/// near 1 and no |z| of 6 or more. Each test also shows that a deliberately broken variant of the kernel
+/// fails the same check.
+/// </summary>
+public class ReferenceTests(ITestOutputHelper output)
+{
+    private const int Size = 200;
+
+    private ComparisonResult RenderAndCompare(IKernel kernel, string reference, int spp)
+    {
+        Accumulator image = FrameRenderer.Render(kernel, kernel.Scene.Camera, Size, Size, spp, seed: 1);
+        ComparisonResult result = ImageComparison.Compare(image, TestData.Reference(reference));
+        output.WriteLine($"{kernel.GetType().Name} at {spp} spp vs {reference}: {result}");
+        return result;
+    }
+
+    [Fact]
+    public void Method2_matches_Mitsubas_direct_illumination()
+    {
+        var result = RenderAndCompare(new Method2(Cornell.Create()), "cbox-boxes.direct.pfm", 256);
+        Assert.True(result.Agrees, result.ToString());
+    }
+
+    [Fact]
+    public void Method1_matches_Mitsubas_direct_illumination()
+    {
+        var result = RenderAndCompare(new Method1(Cornell.Create()), "cbox-boxes.direct.pfm", 256);
+        Assert.True(result.Agrees, result.ToString());
+    }
+
+    [Fact]
+    public void PathTracer_matches_Mitsubas_path_tracer()
+    {
+        var result = RenderAndCompare(new PathTracer(Cornell.Create()), "cbox-boxes.path.pfm", 256);
+        Assert.True(result.Agrees, result.ToString());
+    }
+
+    [Fact]
+    public void IterativePathTracer_matches_Mitsubas_path_tracer()
+    {
+        var result = RenderAndCompare(new IterativePathTracer(Cornell.Create()), "cbox-boxes.path.pfm", 128);
+        Assert.True(result.Agrees, result.ToString());
+    }
+
+    [Fact]
+    public void Method1_without_the_cosine_fails_the_same_check()
+    {
+        var result = RenderAndCompare(new Method1WithoutCosine(Cornell.Create()), "cbox-boxes.direct.pfm", 64);
+        Assert.False(result.Agrees, result.ToString());
+    }
+
+    [Fact]
+    public void Method1_without_2_pi_fails_the_same_check()
+    {
+        var result = RenderAndCompare(new Method1Without2Pi(Cornell.Create()), "cbox-boxes.direct.pfm", 64);
+        Assert.False(result.Agrees, result.ToString());
+    }
+
+    [Fact]
+    public void Method2_without_the_light_cosine_fails_the_same_check()
+    {
+        var result = RenderAndCompare(new Method2WithoutLightCosine(Cornell.Create()), "cbox-boxes.direct.pfm", 64);
+        Assert.False(result.Agrees, result.ToString());
+    }
+
+    [Fact]
+    public void PathTracer_without_the_cosine_fails_the_same_check()
+    {
+        var result = RenderAndCompare(new PathTracerWithoutCosine(Cornell.Create()), "cbox-boxes.path.pfm", 64);
+        Assert.False(result.Agrees, result.ToString());
+    }
+}
