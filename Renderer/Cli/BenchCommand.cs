@@ -1,0 +1,135 @@
+using System.CommandLine;
+using System.Diagnostics;
+using System.Globalization;
+using PathTracing.Kernels;
+using PathTracing.Scenes;
+using Spectre.Console;
+
+namespace PathTracing.Rendering.Cli;
+
+/// <summary>One kernel's measured speed: frames rendered in the measured time, and the samples and rays they took.</summary>
+internal sealed record BenchResult(string Kernel, int Frames, long Samples, long Rays, TimeSpan Elapsed, int Threads)
+{
+    public double SamplesPerSecond => Samples / Elapsed.TotalSeconds;
+    public double RaysPerSecond => Rays / Elapsed.TotalSeconds;
+    public double RaysPerSecondPerCore => RaysPerSecond / Threads;
+    public double MillisecondsPerFrame => Elapsed.TotalMilliseconds / Frames;
+    public double FramesPerSecond => Frames / Elapsed.TotalSeconds;
+}
+
+/// <summary>
+/// <c>bench</c>: how fast a kernel renders a scene, in the figures the lecture uses (rays per second,
+/// also per core, and frames per second): whole frames for a warm-up (the JIT, the caches), then whole
+/// frames for the measured time, into one accumulator as the window would.
+/// </summary>
+internal static class BenchCommand
+{
+    public static Command Create(CliContext context)
+    {
+        Option<string?> scene = CliOptions.Scene("cornell");
+        Option<string?> kernel = CliOptions.Kernel();
+        Option<bool> all = new("--all") { Description = "benchmark every registered kernel, one after another" };
+        Option<ImageSize?> size = CliOptions.Size();
+        Option<TimeSpan?> seconds = CliOptions.Duration("--seconds", "measured time per kernel (5, 5s, 500ms) [default: 5s]");
+        Option<TimeSpan?> warmup = CliOptions.Duration("--warmup", "time rendered before measuring (1s, 200ms) [default: 1s]");
+        Option<int?> threads = CliOptions.Threads();
+        Option<int?> spf = CliOptions.PositiveCount("--spf", "samples per pixel per frame [default: 1]");
+        Option<uint> seed = CliOptions.Seed();
+        var command = new Command("bench", "measure samples, rays and frames per second of a kernel on a scene")
+        {
+            scene, kernel, all, size, seconds, warmup, threads, spf, seed,
+        };
+        command.SetAction(result => Cli.Guard(context, () => Execute(context,
+            result.GetValue(scene) ?? "cornell", result.GetValue(kernel), result.GetValue(all), result.GetValue(size),
+            result.GetValue(seconds) ?? TimeSpan.FromSeconds(5), result.GetValue(warmup) ?? TimeSpan.FromSeconds(1),
+            result.GetValue(threads), result.GetValue(spf) ?? 1, result.GetValue(seed))));
+        return command;
+    }
+
+    public static int Execute(CliContext context, string sceneName, string? kernelName, bool all, ImageSize? requestedSize,
+        TimeSpan measured, TimeSpan warmup, int? threads, int samplesPerFrame, uint seed)
+    {
+        if (all && kernelName is not null) throw new CliException(ExitCodes.Usage, "--all and --kernel: give one or the other");
+        Scene scene = SceneSetup.LoadScene(sceneName);
+        SceneSetup.RegisterKernels();
+        IReadOnlyList<string> kernels = all ? KernelRegistry.All.Select(k => k.Name).ToArray() : [SceneSetup.KernelName(scene, kernelName)];
+        ImageSize size = requestedSize ?? new ImageSize(scene.DefaultWidth, scene.DefaultHeight);
+        // More threads than cores still run on the cores there are: "per core" divides by the cores used.
+        int threadsUsed = Math.Min(threads ?? Environment.ProcessorCount, Environment.ProcessorCount);
+        var settings = new RenderSettings { Seed = seed, SamplesPerFrame = samplesPerFrame, MaxThreads = threads ?? -1 };
+        IProgressDisplay display = ProgressDisplay.For(context);
+
+        var results = new List<BenchResult>();
+        foreach (string name in kernels)
+        {
+            if (context.Cancel.IsCancellationRequested) break;
+            IKernel kernel = SceneSetup.CreateKernel(name, scene);
+            results.Add(display.Run($"bench {scene.Name} {name}", report =>
+                Measure(kernel, name, size, settings, warmup, measured, threadsUsed, report, context.Cancel)));
+        }
+        WriteTable(context, scene.Name, size, threadsUsed, samplesPerFrame, warmup, measured, results);
+        return context.Cancel.IsCancellationRequested ? ExitCodes.Interrupted : ExitCodes.Ok;
+    }
+
+    private static BenchResult Measure(IKernel kernel, string name, ImageSize size, RenderSettings settings, TimeSpan warmup,
+        TimeSpan measured, int threadsUsed, Action<double, string> report, CancellationToken cancel)
+    {
+        var accumulator = new Accumulator(size.Width, size.Height);
+        TimeSpan total = warmup + measured;
+        var clock = Stopwatch.StartNew();
+        do
+        {
+            FrameRenderer.RenderFrame(kernel, kernel.Scene.Camera, accumulator, settings);
+            report(clock.Elapsed / total, "warming up");
+        }
+        while (clock.Elapsed < warmup && !cancel.IsCancellationRequested);
+
+        // The measured frames continue the same accumulation, as in the window; only the clock starts over.
+        TimeSpan warmedUp = clock.Elapsed;
+        var measuring = Stopwatch.StartNew();
+        long rays = 0;
+        int frames = 0;
+        do
+        {
+            rays += FrameRenderer.RenderFrame(kernel, kernel.Scene.Camera, accumulator, settings);
+            frames++;
+            report((warmedUp + measuring.Elapsed) / (warmedUp + measured),
+                $"{ProgressiveRender.MegaRaysPerSecond(rays, measuring.Elapsed):F1} Mrays/s");
+        }
+        while (measuring.Elapsed < measured && !cancel.IsCancellationRequested);
+        long samples = (long)frames * settings.SamplesPerFrame * size.Width * size.Height;
+        return new BenchResult(name, frames, samples, rays, measuring.Elapsed, threadsUsed);
+    }
+
+    private static void WriteTable(CliContext context, string scene, ImageSize size, int threads, int samplesPerFrame,
+        TimeSpan warmup, TimeSpan measured, IReadOnlyList<BenchResult> results)
+    {
+        IAnsiConsole console = context.Interactive
+            ? AnsiConsole.Create(new AnsiConsoleSettings { Out = new AnsiConsoleOutput(context.Out) })
+            : AnsiConsole.Create(new AnsiConsoleSettings
+            {
+                Out = new AnsiConsoleOutput(context.Out),
+                Ansi = AnsiSupport.No,
+                ColorSystem = ColorSystemSupport.NoColors,
+                Interactive = InteractionSupport.No,
+            });
+        if (!context.Interactive) console.Profile.Width = 160;
+        var table = new Table()
+            .Border(context.Interactive ? TableBorder.Rounded : TableBorder.Markdown)
+            .Title(Markup.Escape(string.Create(CultureInfo.InvariantCulture,
+                $"bench {scene} {size}, {threads} threads, {samplesPerFrame} spp/frame, {measured.TotalSeconds:0.###} s after {warmup.TotalSeconds:0.###} s warm-up")));
+        table.AddColumn("kernel");
+        foreach (string column in new[] { "frames", "ms/frame", "frames/s", "Msamples/s", "Mrays/s", "Mrays/s/core", "rays/sample" })
+            table.AddColumn(new TableColumn(column).RightAligned());
+        foreach (BenchResult r in results)
+        {
+            table.AddRow(Markup.Escape(r.Kernel), Number(r.Frames, "0"), Number(r.MillisecondsPerFrame, "0.0"), Number(r.FramesPerSecond, "0.00"),
+                Number(r.SamplesPerSecond / 1e6, "0.00"), Number(r.RaysPerSecond / 1e6, "0.00"), Number(r.RaysPerSecondPerCore / 1e6, "0.00"),
+                Number((double)r.Rays / r.Samples, "0.00"));
+        }
+        console.Write(table);
+        context.Out.Flush();
+    }
+
+    private static string Number(double value, string format) => value.ToString(format, CultureInfo.InvariantCulture);
+}

@@ -1,0 +1,86 @@
+using System.CommandLine;
+using System.CommandLine.Parsing;
+
+namespace PathTracing.Rendering.Cli;
+
+/// <summary>
+/// The command line: <c>window</c> (the default), <c>render</c>, <c>bench</c> and <c>list</c>. Everything
+/// goes through <see cref="Run(string[], CliContext)"/>, so the tests run the program in-process. User
+/// errors print one clear message and exit with a code from <see cref="ExitCodes"/>, never with a stack trace.
+/// </summary>
+public static class Cli
+{
+    /// <summary>Runs the command line with output to the given writers, as a redirected process would (plain progress lines); returns the exit code.</summary>
+    public static int Run(string[] args, TextWriter stdout, TextWriter stderr) => Run(args, new CliContext(stdout, stderr));
+
+    /// <summary>Runs the command line in <paramref name="context"/>; returns the exit code.</summary>
+    public static int Run(string[] args, CliContext context)
+    {
+        try
+        {
+            RootCommand root = CreateRoot(context);
+            ParseResult result = root.Parse(args);
+            if (result.Errors.Count > 0) return ReportParseErrors(context, result);
+            return result.Invoke(new InvocationConfiguration
+            {
+                Output = context.Out,
+                Error = context.Error,
+                EnableDefaultExceptionHandler = false,
+                ProcessTerminationTimeout = null,
+            });
+        }
+        catch (Exception e)
+        {
+            return Guard(context, () => throw e);
+        }
+    }
+
+    private static RootCommand CreateRoot(CliContext context)
+    {
+        var root = new RootCommand("PathTracer: the lecture's path tracing framework. Without a command it opens the live window.")
+        {
+            RenderCommand.Create(context),
+            BenchCommand.Create(context),
+            ListCommand.Create(context),
+            WindowCommand.Create(context),
+        };
+        WindowCommand.AddTo(root, context);
+        return root;
+    }
+
+    /// <summary>Bad arguments: each problem on stderr (they name the option and the value), where to find help, exit 2.</summary>
+    private static int ReportParseErrors(CliContext context, ParseResult result)
+    {
+        foreach (ParseError error in result.Errors) context.Error.WriteLine($"error: {error.Message}");
+        string command = result.CommandResult.Command is RootCommand ? "" : $" {result.CommandResult.Command.Name}";
+        context.Error.WriteLine($"usage: PathTracing.Renderer{command} [options]; see 'PathTracing.Renderer{command} --help'");
+        return ExitCodes.Usage;
+    }
+
+    /// <summary>
+    /// Runs a command's work and turns what it throws into an exit code: a <see cref="CliException"/>
+    /// prints its message; anything else is unexpected and prints its type and message (exit 1).
+    /// </summary>
+    internal static int Guard(CliContext context, Func<int> work)
+    {
+        try
+        {
+            return work();
+        }
+        catch (CliException e)
+        {
+            context.Error.WriteLine($"error: {e.Message}");
+            return e.ExitCode;
+        }
+        catch (OperationCanceledException)
+        {
+            context.Error.WriteLine("interrupted");
+            return ExitCodes.Interrupted;
+        }
+        catch (Exception e)
+        {
+            context.Error.WriteLine($"error: unexpected {e.GetType().Name}: {e.Message}");
+            return ExitCodes.Unexpected;
+        }
+    }
+}

@@ -1,0 +1,81 @@
+using System.CommandLine;
+using System.Globalization;
+using PathTracing.Scenes;
+
+namespace PathTracing.Rendering.Cli;
+
+/// <summary>Everything a headless render needs, after the command line is read; null means "the scene's default".</summary>
+internal sealed record RenderRequest(string Scene, string? Kernel, ImageSize? Size, int? SamplesPerPixel, TimeSpan? Time,
+    int SamplesPerFrame, uint Seed, int? Threads, float Exposure, string? Out);
+
+/// <summary>
+/// <c>render</c>: renders a scene headless, progressively, and writes the average as a PNG (tone mapped)
+/// or a PFM (linear), then prints one summary line: scene, kernel, size, spp, seconds, Mrays/s, the
+/// image's energy and the file.
+/// </summary>
+internal static class RenderCommand
+{
+    public static Command Create(CliContext context)
+    {
+        Option<string?> scene = CliOptions.Scene(SceneLibrary.DefaultName);
+        Option<string?> kernel = CliOptions.Kernel();
+        Option<int?> spp = CliOptions.PositiveCount("--spp", "samples per pixel [default: the scene's; with --time: no limit]");
+        Option<TimeSpan?> time = CliOptions.Duration("--time",
+            "render whole frames until this much time has passed (100ms, 0.5s, 2s, 1m); at least one frame");
+        Option<ImageSize?> size = CliOptions.Size();
+        Option<uint> seed = CliOptions.Seed();
+        Option<int?> threads = CliOptions.Threads();
+        Option<int?> spf = CliOptions.PositiveCount("--spf", "samples per pixel per frame [default: 1]");
+        Option<float> exposure = new("--exposure", "-e")
+        {
+            Description = "multiplies the radiance before tone mapping (PNG only)",
+            DefaultValueFactory = _ => 1f,
+            CustomParser = result => CliOptions.Parse<float>(result, "--exposure", text =>
+                float.TryParse(text, NumberStyles.Float, CultureInfo.InvariantCulture, out float value) && value > 0 && float.IsFinite(value)
+                    ? (value, null) : (0f, $"'{text}' is not a positive number")),
+        };
+        Option<string?> output = new("--out", "-o")
+        {
+            Description = "the image to write: .png (tone mapped 8-bit sRGB) or .pfm (linear float) [default: <scene>-<kernel>.png]",
+            HelpName = "file",
+        };
+        var command = new Command("render", "render a scene headless and write a PNG or PFM")
+        {
+            scene, kernel, spp, time, size, seed, threads, spf, exposure, output,
+        };
+        command.SetAction(result => Cli.Guard(context, () => Execute(context, new RenderRequest(
+            result.GetValue(scene) ?? SceneLibrary.DefaultName, result.GetValue(kernel), result.GetValue(size), result.GetValue(spp),
+            result.GetValue(time), result.GetValue(spf) ?? 1, result.GetValue(seed), result.GetValue(threads),
+            result.GetValue(exposure), result.GetValue(output)))));
+        return command;
+    }
+
+    /// <summary>Renders as <paramref name="request"/> says and writes the file; returns the exit code.</summary>
+    public static int Execute(CliContext context, RenderRequest request)
+    {
+        if (request.Out is not null) OutputFile.FormatOf(request.Out);
+        Scene scene = SceneSetup.LoadScene(request.Scene);
+        string kernelName = SceneSetup.KernelName(scene, request.Kernel);
+        string path = request.Out ?? $"{SceneSetup.SceneLabel(request.Scene)}-{kernelName}.png";
+        OutputFile.CheckFolder(path);
+        var kernel = SceneSetup.CreateKernel(kernelName, scene);
+        ImageSize size = request.Size ?? new ImageSize(scene.DefaultWidth, scene.DefaultHeight);
+        int? samples = request.SamplesPerPixel ?? (request.Time is null ? scene.DefaultSamplesPerPixel : null);
+        var plan = new RenderPlan(samples, request.Time, request.SamplesPerFrame, request.Seed, request.Threads);
+
+        RenderOutcome outcome = ProgressiveRender.Run(kernel, size, plan, ProgressDisplay.For(context),
+            $"{scene.Name} {kernelName} {size}", context.Cancel);
+        Accumulator accumulator = outcome.Accumulator;
+        if (outcome.Interrupted)
+            context.Error.WriteLine($"interrupted: writing the {accumulator.SamplesPerPixel} spp accumulated so far");
+        if (accumulator.InvalidSamples > 0)
+            context.Error.WriteLine($"warning: {accumulator.InvalidSamples} samples were NaN or infinite and counted as black (a kernel bug)");
+
+        OutputFile.Write(path, accumulator.ToImage(), request.Exposure);
+        context.Out.WriteLine(string.Create(CultureInfo.InvariantCulture,
+            $"{scene.Name}  {kernelName}  {size}  {accumulator.SamplesPerPixel} spp  {outcome.Elapsed.TotalSeconds:F2} s  " +
+            $"{ProgressiveRender.MegaRaysPerSecond(outcome.Rays, outcome.Elapsed):F2} Mrays/s  " +
+            $"energy {accumulator.MeanRadiance():G6}  -> {path}"));
+        return outcome.Interrupted ? ExitCodes.Interrupted : ExitCodes.Ok;
+    }
+}

@@ -1,0 +1,76 @@
+using PathTracing.Assignments;
+using PathTracing.Kernels;
+using PathTracing.Scenes;
+
+namespace PathTracing.Rendering.Cli;
+
+/// <summary>
+/// From the command line's names to a scene and a kernel: loads the scene (a built-in name or a file),
+/// picks the kernel (the one named, else the scene's, else the registry's default) and makes it.
+/// Failures become <see cref="CliException"/>s with the exit code that tells them apart.
+/// </summary>
+internal static class SceneSetup
+{
+    /// <summary>Adds the students' kernels to the registry; called before any kernel is looked up.</summary>
+    public static void RegisterKernels() => KernelRegistry.AddAssembly(typeof(AssignmentsAssembly).Assembly);
+
+    /// <summary>The scene of that name or file; a scene error (exit 3) prints as "file:line: problem".</summary>
+    public static Scene LoadScene(string nameOrPath)
+    {
+        Scene scene;
+        try
+        {
+            scene = SceneLibrary.Load(nameOrPath);
+        }
+        catch (SceneLoadException e)
+        {
+            throw new CliException(ExitCodes.Scene, e.Message, e);
+        }
+        try
+        {
+            // Building the BVH and the light list is where a scene that loaded can still be wrong (an infinite light).
+            return scene.Prepare();
+        }
+        catch (Exception e) when (e is InvalidOperationException or ArgumentException)
+        {
+            throw new CliException(ExitCodes.Scene, $"{SceneLabel(nameOrPath)}: {e.Message}", e);
+        }
+    }
+
+    /// <summary>The registered name of the kernel to use: <paramref name="requested"/>, else the scene's default, else the registry's.</summary>
+    public static string KernelName(Scene scene, string? requested)
+    {
+        RegisterKernels();
+        string name = requested ?? scene.DefaultKernel ?? KernelRegistry.DefaultName;
+        try
+        {
+            return KernelRegistry.Get(name).Name;
+        }
+        catch (KeyNotFoundException e)
+        {
+            throw new CliException(ExitCodes.Usage, $"--kernel: {e.Message}", e);
+        }
+    }
+
+    /// <summary>Makes the kernel named <paramref name="name"/> (already checked by <see cref="KernelName"/>) for <paramref name="scene"/>.</summary>
+    public static IKernel CreateKernel(string name, Scene scene)
+    {
+        try
+        {
+            return KernelRegistry.Create(name, scene);
+        }
+        catch (Exception e) when (e is not OutOfMemoryException)
+        {
+            throw new CliException(ExitCodes.Unexpected, $"kernel '{name}' could not be made for scene '{scene.Name}': {e.GetType().Name}: {e.Message}", e);
+        }
+    }
+
+    /// <summary>A short name for a scene argument, for file names and messages: the built-in name, or a file's name without folder and extension.</summary>
+    public static string SceneLabel(string nameOrPath)
+    {
+        if (SceneLibrary.BuiltIn.Any(s => string.Equals(s.Name, nameOrPath, StringComparison.OrdinalIgnoreCase)))
+            return nameOrPath.ToLowerInvariant();
+        string name = Path.GetFileNameWithoutExtension(nameOrPath);
+        return name.Length > 0 ? name : "scene";
+    }
+}
