@@ -1,0 +1,118 @@
+using Xunit;
+using PathTracing.Rendering.Cli;
+
+namespace PathTracing.Tests.Cli;
+
+/// <summary>Each kind of mistake has its exit code and a message that says what was wrong; none prints a stack trace.</summary>
+public sealed class ExitCodeTests
+{
+    [Theory]
+    [InlineData("--size", "0x5")]
+    [InlineData("--size", "abc")]
+    [InlineData("--size", "-4x4")]
+    [InlineData("--spp", "-3")]
+    [InlineData("--spp", "0")]
+    [InlineData("--spp", "many")]
+    [InlineData("--time", "soon")]
+    [InlineData("--time", "0s")]
+    [InlineData("--time", "-2s")]
+    [InlineData("--threads", "0")]
+    [InlineData("--spf", "1.5")]
+    [InlineData("--exposure", "-1")]
+    [InlineData("--seed", "-1")]
+    public void A_bad_value_exits_2_and_names_the_option_and_the_value(string option, string value)
+    {
+        using var folder = new TemporaryFolder();
+        var args = new List<string> { "render", "--scene", "cornell", "--out", folder.File("x.png"), option, value };
+        if (option != "--size") args.AddRange(["--size", "8x8"]);
+        if (option != "--spp") args.AddRange(["--spp", "1"]);
+        CliRun run = CliRun.Of([.. args]);
+        Assert.Equal(ExitCodes.Usage, run.ExitCode);
+        Assert.Contains(option, run.Error);
+        Assert.Contains(value, run.Error);
+        AssertNoStackTrace(run);
+        Assert.Empty(folder.Entries());
+    }
+
+    [Theory]
+    [InlineData("render", "--frobnicate")]
+    [InlineData("render", "stray")]
+    [InlineData("bench", "--nope")]
+    [InlineData("paint")]
+    public void An_unknown_option_or_command_exits_2_and_is_named(params string[] args)
+    {
+        CliRun run = CliRun.Of(args);
+        Assert.Equal(ExitCodes.Usage, run.ExitCode);
+        Assert.Contains(args[^1], run.Error);
+        AssertNoStackTrace(run);
+    }
+
+    [Fact]
+    public void An_output_extension_other_than_png_or_pfm_exits_2()
+    {
+        using var folder = new TemporaryFolder();
+        CliRun run = CliRun.Of("render", "--scene", "cornell", "--size", "8x8", "--spp", "1", "--out", folder.File("x.jpg"));
+        Assert.Equal(ExitCodes.Usage, run.ExitCode);
+        Assert.Contains("x.jpg", run.Error);
+        Assert.Empty(folder.Entries());
+    }
+
+    [Theory]
+    [InlineData("render")]
+    [InlineData("bench")]
+    [InlineData("window")]
+    public void An_unknown_kernel_exits_2_and_lists_the_known_kernels(string command)
+    {
+        CliRun run = CliRun.Of(command, "--scene", "cornell", "--kernel", "method3", "--size", "8x8");
+        Assert.Equal(ExitCodes.Usage, run.ExitCode);
+        Assert.Contains("method3", run.Error);
+        Assert.Contains("method2", run.Error);
+        Assert.Contains("pathtracer", run.Error);
+        AssertNoStackTrace(run);
+    }
+
+    [Theory]
+    [InlineData("render")]
+    [InlineData("bench")]
+    [InlineData("window")]
+    public void An_unknown_scene_exits_3_and_names_it(string command)
+    {
+        CliRun run = CliRun.Of(command, "--scene", "no-such-scene", "--size", "8x8");
+        Assert.Equal(ExitCodes.Scene, run.ExitCode);
+        Assert.Contains("no-such-scene", run.Error);
+        AssertNoStackTrace(run);
+    }
+
+    [Fact]
+    public void An_output_in_a_missing_folder_exits_4_and_leaves_nothing_behind()
+    {
+        using var folder = new TemporaryFolder();
+        string missing = folder.File("missing");
+        CliRun run = CliRun.Of("render", "--scene", "cornell", "--size", "8x8", "--spp", "1", "--out", Path.Combine(missing, "out.png"));
+        Assert.Equal(ExitCodes.Output, run.ExitCode);
+        Assert.Contains("missing", run.Error);
+        Assert.False(Directory.Exists(missing));
+        Assert.Empty(folder.Entries());
+    }
+
+    [Fact]
+    public void An_output_that_cannot_replace_what_is_there_exits_4_after_rendering_and_leaves_no_temporary_file()
+    {
+        // A folder named like the output: the folder exists, so the render runs, and only the final rename fails.
+        using var folder = new TemporaryFolder();
+        string blocked = folder.File("out.pfm");
+        Directory.CreateDirectory(blocked);
+        CliRun run = CliRun.Of("render", "--scene", "cornell", "--size", "8x8", "--spp", "1", "--out", blocked);
+        Assert.Equal(ExitCodes.Output, run.ExitCode);
+        Assert.Contains("out.pfm", run.Error);
+        AssertNoStackTrace(run);
+        Assert.Equal(["out.pfm"], folder.Entries());
+        Assert.Empty(Directory.EnumerateFileSystemEntries(blocked));
+    }
+
+    private static void AssertNoStackTrace(CliRun run)
+    {
+        Assert.DoesNotContain("   at ", run.Error);
+        Assert.DoesNotContain("Exception", run.Error);
+    }
+}
