@@ -60,15 +60,16 @@ internal static class BenchCommand
         IProgressDisplay display = ProgressDisplay.For(context);
 
         var results = new List<BenchResult>();
+        using var ctrlC = new CtrlCScope(context);
         foreach (string name in kernels)
         {
-            if (context.Cancel.IsCancellationRequested) break;
+            if (ctrlC.Token.IsCancellationRequested) break;
             IKernel kernel = SceneSetup.CreateKernel(name, scene);
             results.Add(display.Run($"bench {scene.Name} {name}", report =>
-                Measure(kernel, name, size, settings, warmup, measured, threadsUsed, report, context.Cancel)));
+                Measure(kernel, name, size, settings, warmup, measured, threadsUsed, report, ctrlC.Token)));
         }
         WriteTable(context, scene.Name, size, threadsUsed, samplesPerFrame, warmup, measured, results);
-        return context.Cancel.IsCancellationRequested ? ExitCodes.Interrupted : ExitCodes.Ok;
+        return ctrlC.Token.IsCancellationRequested ? ExitCodes.Interrupted : ExitCodes.Ok;
     }
 
     private static BenchResult Measure(IKernel kernel, string name, ImageSize size, RenderSettings settings, TimeSpan warmup,

@@ -21,7 +21,7 @@ internal static class RenderCommand
         Option<string?> kernel = CliOptions.Kernel();
         Option<int?> spp = CliOptions.PositiveCount("--spp", "samples per pixel [default: the scene's; with --time: no limit]");
         Option<TimeSpan?> time = CliOptions.Duration("--time",
-            "render whole frames until this much time has passed (100ms, 0.5s, 2s, 1m); at least one frame");
+            "render whole frames until this much time has passed (100ms, 0.5s, 2s, 1m), at least one; with --spp, whichever comes first");
         Option<ImageSize?> size = CliOptions.Size();
         Option<uint> seed = CliOptions.Seed();
         Option<int?> threads = CliOptions.Threads();
@@ -63,8 +63,9 @@ internal static class RenderCommand
         int? samples = request.SamplesPerPixel ?? (request.Time is null ? scene.DefaultSamplesPerPixel : null);
         var plan = new RenderPlan(samples, request.Time, request.SamplesPerFrame, request.Seed, request.Threads);
 
-        RenderOutcome outcome = ProgressiveRender.Run(kernel, size, plan, ProgressDisplay.For(context),
-            $"{scene.Name} {kernelName} {size}", context.Cancel);
+        RenderOutcome outcome;
+        using (var ctrlC = new CtrlCScope(context))
+            outcome = ProgressiveRender.Run(kernel, size, plan, ProgressDisplay.For(context), $"{scene.Name} {kernelName} {size}", ctrlC.Token);
         Accumulator accumulator = outcome.Accumulator;
         if (outcome.Interrupted)
             context.Error.WriteLine($"interrupted: writing the {accumulator.SamplesPerPixel} spp accumulated so far");

@@ -110,6 +110,42 @@ public sealed class ExitCodeTests
         Assert.Empty(Directory.EnumerateFileSystemEntries(blocked));
     }
 
+    [Fact]
+    public void A_scene_file_that_cannot_be_loaded_exits_3_and_names_the_file()
+    {
+        using var folder = new TemporaryFolder();
+        string file = folder.File("broken.xml");
+        File.WriteAllText(file, "<scene version=\"3.0.0\"><shape type=\"nonsense\"");
+        CliRun run = CliRun.Of("render", "--scene", file, "--size", "8x8", "--spp", "1", "--out", folder.File("x.png"));
+        Assert.Equal(ExitCodes.Scene, run.ExitCode);
+        Assert.Contains("broken.xml", run.Error);
+        AssertNoStackTrace(run);
+        Assert.Equal(["broken.xml"], folder.Entries());
+    }
+
+    [Fact]
+    public void An_unexpected_exception_exits_1_with_its_message_and_no_stack_trace()
+    {
+        var error = new StringWriter();
+        int code = global::PathTracing.Rendering.Cli.Cli.Guard(new CliContext(new StringWriter(), error),
+            () => throw new NullReferenceException("a kernel bug"));
+        Assert.Equal(ExitCodes.Unexpected, code);
+        Assert.Contains("a kernel bug", error.ToString());
+        Assert.DoesNotContain("   at ", error.ToString());
+    }
+
+    [Theory]
+    [InlineData("--help")]
+    [InlineData("render", "--help")]
+    [InlineData("bench", "-h")]
+    public void Help_is_printed_on_stdout_and_exits_0(params string[] args)
+    {
+        CliRun run = CliRun.Of(args);
+        Assert.Equal(ExitCodes.Ok, run.ExitCode);
+        Assert.Contains("Usage:", run.Out);
+        Assert.Contains("--scene", run.Out);
+    }
+
     private static void AssertNoStackTrace(CliRun run)
     {
         Assert.DoesNotContain("   at ", run.Error);

@@ -30,6 +30,29 @@ public sealed partial class RenderCommandTests
     }
 
     [Fact]
+    public void Exposure_brightens_the_png_but_not_the_pfm()
+    {
+        using var folder = new TemporaryFolder();
+        string[] common = ["render", "--scene", "cornell", "--kernel", "method2", "--spp", "2", "--size", "16x16"];
+        Assert.Equal(0, CliRun.Of([.. common, "--out", folder.File("1.png")]).ExitCode);
+        Assert.Equal(0, CliRun.Of([.. common, "--exposure", "4", "--out", folder.File("4.png")]).ExitCode);
+        Assert.Equal(0, CliRun.Of([.. common, "--out", folder.File("1.pfm")]).ExitCode);
+        Assert.Equal(0, CliRun.Of([.. common, "--exposure", "4", "--out", folder.File("4.pfm")]).ExitCode);
+        Assert.True(MeanGreen(folder.File("4.png")) > MeanGreen(folder.File("1.png")) + 10);
+        Assert.Equal(File.ReadAllBytes(folder.File("1.pfm")), File.ReadAllBytes(folder.File("4.pfm")));
+    }
+
+    private static double MeanGreen(string png)
+    {
+        using var image = SixLabors.ImageSharp.Image.Load<Rgba32>(png);
+        double total = 0;
+        for (int y = 0; y < image.Height; y++)
+            for (int x = 0; x < image.Width; x++)
+                total += image[x, y].G;
+        return total / (image.Width * image.Height);
+    }
+
+    [Fact]
     public void A_pfm_render_round_trips_to_the_accumulators_average()
     {
         using var folder = new TemporaryFolder();
