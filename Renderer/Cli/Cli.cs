@@ -53,7 +53,8 @@ public static class Cli
     {
         foreach (ParseError error in result.Errors) context.Error.WriteLine($"error: {error.Message}");
         string command = result.CommandResult.Command is RootCommand ? "" : $" {result.CommandResult.Command.Name}";
-        context.Error.WriteLine($"usage: PathTracing.Renderer{command} [options]; see 'PathTracing.Renderer{command} --help'");
+        string usage = command.Length == 0 ? " [command] [options]" : $"{command} [options]";
+        context.Error.WriteLine($"usage: PathTracing.Renderer{usage}; see 'PathTracing.Renderer{command} --help'");
         return ExitCodes.Usage;
     }
 
