@@ -30,7 +30,7 @@ public static class Lecture
         scene.Add(new Sphere(new Vector3(0, 0.7f, -0.9f), 0.7f), Material.Mirror(new Vector3(0.95f, 0.95f, 0.95f)), "mirror sphere");
         scene.Add(new Sphere(new Vector3(1.75f, 0.7f, 0.4f), 0.7f), Material.Glass(1.5f), "glass sphere");
         scene.Add(new Box(Scale(0.45f, 0.3f, 0.45f) * RotateY(30) * Translate(1.9f, 0.3f, -2.0f)), Material.PartialMirror(new Vector3(0.9f, 0.8f, 0.3f), 0.5f, "half mirror"), "half-mirror block");
-        scene.Add(Rectangle.FromTransform(Scale(0.9f, 0.6f, 1) * RotateX(90) * Translate(0, 2.99f, 0.5f)), Material.Light(new Vector3(12, 11, 9.5f)), "light");
+        scene.Add(Rectangle.FromTransform(Scale(1.4f, 0.9f, 1) * RotateX(90) * Translate(0, 2.99f, 0.8f)), Material.Light(new Vector3(7, 6.6f, 6)), "light");
         return scene;
     }
 }

@@ -50,10 +50,7 @@ public class ConvergenceTests(ITestOutputHelper output)
     public void Method2_converges_to_the_same_radiance_as_Method1_with_several_lights()
     {
         Scene scene = TwoLights();
-        const int size = 32;
-        Accumulator a = FrameRenderer.Render(new Method1(scene), scene.Camera, size, size, 1024, seed: 5);
-        Accumulator b = FrameRenderer.Render(new Method2(scene), scene.Camera, size, size, 256, seed: 6);
-        double worst = LargestBlockZ(a, b);
+        (double worst, Accumulator b) = CompareWithMethod1(new Method2(scene));
         output.WriteLine($"largest block |z| between Method 1 and Method 2 with two lights: {worst:F2}");
         Assert.True(worst < 5, $"a block differs by {worst:F1} standard errors");
         Assert.True(b.MeanRadiance() > 0.05, "the floor is lit");
@@ -62,12 +59,17 @@ public class ConvergenceTests(ITestOutputHelper output)
     [Fact]
     public void Method2_without_the_light_count_fails_the_same_comparison()
     {
-        Scene scene = TwoLights();
-        const int size = 32;
-        Accumulator a = FrameRenderer.Render(new Method1(scene), scene.Camera, size, size, 1024, seed: 5);
-        Accumulator b = FrameRenderer.Render(new Method2WithoutLightCount(scene), scene.Camera, size, size, 256, seed: 6);
-        double worst = LargestBlockZ(a, b);
+        (double worst, _) = CompareWithMethod1(new Method2WithoutLightCount(TwoLights()));
         Assert.True(worst > 5, $"forgetting lightCount halves the light, yet the largest block |z| is only {worst:F1}");
+    }
+
+    /// <summary>Renders the kernel's scene with it (256 spp) and with Method 1 (1024 spp); returns the largest |z| of 4x4 block means of the green channel.</summary>
+    private static (double LargestZ, Accumulator Image) CompareWithMethod1(IKernel kernel)
+    {
+        const int size = 32;
+        Accumulator a = FrameRenderer.Render(new Method1(kernel.Scene), kernel.Scene.Camera, size, size, 1024, seed: 5);
+        Accumulator b = FrameRenderer.Render(kernel, kernel.Scene.Camera, size, size, 256, seed: 6);
+        return (LargestBlockZ(a, b), b);
     }
 
     private static double LargestBlockZ(Accumulator a, Accumulator b)
