@@ -26,7 +26,11 @@ public static class SceneLibrary
         SceneInfo? info = BuiltIn.FirstOrDefault(s => string.Equals(s.Name, nameOrPath, StringComparison.OrdinalIgnoreCase));
         if (info is not null) return info.Create();
         if (File.Exists(nameOrPath))
-            throw new SceneLoadException(nameOrPath, 0, "scene files are not supported yet");
+        {
+            if (!nameOrPath.EndsWith(".xml", StringComparison.OrdinalIgnoreCase))
+                throw new SceneLoadException(nameOrPath, 0, "not a scene file: expected a Mitsuba 3 scene (.xml)");
+            return Mitsuba.MitsubaLoader.Load(nameOrPath);
+        }
         throw new SceneLoadException(nameOrPath, 0,
             $"no built-in scene of that name and no such file; built-in scenes: {string.Join(", ", BuiltIn.Select(s => s.Name))}");
     }

@@ -41,6 +41,8 @@ public sealed class Scene
     public string? DefaultKernel { get; set; }
     /// <summary>Where the scene came from (a file path or "built in"), for messages.</summary>
     public string Source { get; set; } = "built in";
+    /// <summary>Things a scene file asked for that were ignored or approximated (an unknown property, a filter other than box), for the command line to print.</summary>
+    public List<string> Warnings { get; } = new();
 
     public IReadOnlyList<SceneObject> Objects => objects;
 

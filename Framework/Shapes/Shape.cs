@@ -12,6 +12,12 @@ public abstract class Shape
     /// <summary>Adds this shape's primitives, checking that they are well formed.</summary>
     internal abstract void AppendTo(PrimitiveSink sink);
 
+    /// <summary>
+    /// Checks the shape's geometry as <see cref="Scene.Prepare"/> will, throwing <see cref="ArgumentException"/>
+    /// for a degenerate or non-finite shape, so a scene loader can name the line that made it.
+    /// </summary>
+    public void Validate() => AppendTo(new PrimitiveSink());
+
     /// <summary>A short description for error messages and the window's readout.</summary>
     public abstract override string ToString();
 

@@ -1,0 +1,445 @@
+using System.Numerics;
+using System.Xml;
+using System.Xml.Linq;
+using PathTracing.Scenes.Wavefront;
+
+namespace PathTracing.Scenes.Mitsuba;
+
+/// <summary>
+/// Loads a Mitsuba 3 scene file (scene version 3.x) into a <see cref="Scene"/>: the subset of the format
+/// described in <c>Data/mitsuba</c>'s scenes (perspective sensor, hdrfilm, independent sampler, path and
+/// direct integrators, diffuse, conductor, dielectric and twosided BSDFs, rectangle, cube, sphere and obj
+/// shapes, area and constant emitters, <c>default</c> parameters and <c>ref</c>s). The file, not code,
+/// describes the scene, as in Mitsuba.
+/// </summary>
+/// <remarks>
+/// Anything wrong is one <see cref="SceneLoadException"/> naming the file, the line and what was expected.
+/// Anything unsupported but harmless (an unknown property, a filter other than box) is a warning in
+/// <see cref="Scene.Warnings"/>, and loading goes on.
+/// </remarks>
+public static class MitsubaLoader
+{
+    /// <summary>The largest film side accepted, so a corrupt file cannot ask for an image that exhausts memory.</summary>
+    public const int MaxFilmSize = 16384;
+    /// <summary>The largest sample count accepted.</summary>
+    public const int MaxSampleCount = 1 << 20;
+    /// <summary>The largest scene file read, in characters.</summary>
+    public const long MaxFileCharacters = 1L << 26;
+
+    /// <summary>The integrators this loader knows, and the kernel each maps to.</summary>
+    public static IReadOnlyDictionary<string, string> Kernels { get; } = new Dictionary<string, string>
+    {
+        ["path"] = "pathtracer",
+        ["direct"] = "method2",
+    };
+
+    public static Scene Load(string path)
+    {
+        XDocument document;
+        try
+        {
+            var settings = new XmlReaderSettings
+            {
+                DtdProcessing = DtdProcessing.Prohibit,
+                MaxCharactersInDocument = MaxFileCharacters,
+                XmlResolver = null,
+            };
+            using XmlReader reader = XmlReader.Create(path, settings);
+            document = XDocument.Load(reader, LoadOptions.SetLineInfo);
+        }
+        catch (XmlException e)
+        {
+            throw new SceneLoadException(path, e.LineNumber, $"not well-formed XML: {e.Message}");
+        }
+        catch (Exception e) when (e is IOException or UnauthorizedAccessException or ArgumentException or NotSupportedException)
+        {
+            throw new SceneLoadException(path, 0, $"cannot read the scene file: {e.Message}");
+        }
+        return new Builder(path).Build(document);
+    }
+
+    /// <summary>Turns one document into a scene; it holds the per-file state.</summary>
+    private sealed class Builder(string path)
+    {
+        private readonly MitsubaContext context = new(path);
+        private readonly Dictionary<XElement, Material> materials = new();
+        private readonly HashSet<XElement> building = new();
+        private readonly Dictionary<(string, bool), Mesh> meshes = new();
+
+        public Scene Build(XDocument document)
+        {
+            XElement root = document.Root ?? throw context.Error(document, "the file has no root element");
+            if (root.Name.LocalName != "scene") throw context.Error(root, $"the root element is <{MitsubaContext.Shorten(root.Name.LocalName)}>, expected <scene>");
+            CheckVersion(root);
+            foreach (XElement e in root.Elements("default")) context.AddDefault(e);
+            foreach (XElement e in root.Descendants())
+                if (e.Attribute("id") is not null && MitsubaPlugin.ObjectTags.Contains(e.Name.LocalName) && e.Name.LocalName != "ref")
+                    context.AddId(e);
+
+            var scene = new Scene(Path.GetFileNameWithoutExtension(path)) { Source = path, DefaultKernel = PathTracing.Kernels.KernelRegistry.DefaultName };
+            bool haveSensor = false, haveIntegrator = false;
+            foreach (XElement element in root.Elements())
+            {
+                switch (element.Name.LocalName)
+                {
+                    case "default":
+                        break;
+                    case "integrator":
+                        if (haveIntegrator) context.Warn(element, "a second <integrator>; the first one is used");
+                        else scene.DefaultKernel = Integrator(element);
+                        haveIntegrator = true;
+                        break;
+                    case "sensor":
+                        if (haveSensor) context.Warn(element, "a second <sensor>; the first one is used");
+                        else Sensor(element, scene);
+                        haveSensor = true;
+                        break;
+                    case "bsdf":
+                        Material(element);
+                        if (element.Attribute("id") is null) context.Warn(element, "a <bsdf> outside any shape and without an id is never used");
+                        break;
+                    case "shape":
+                        Shape(element, scene);
+                        break;
+                    case "emitter":
+                        Environment(element, scene);
+                        break;
+                    case "ref":
+                        context.Resolve(element, null);
+                        context.Warn(element, "a <ref> directly inside <scene> adds nothing; ignored");
+                        break;
+                    default:
+                        throw context.Error(element, $"<{MitsubaContext.Shorten(element.Name.LocalName)}> is not supported inside <scene>; expected integrator, sensor, bsdf, shape, emitter or default");
+                }
+            }
+            if (!haveSensor) context.Warn(root, "no <sensor>: the default camera is used");
+            scene.Warnings.AddRange(context.Warnings);
+            return scene;
+        }
+
+        private void CheckVersion(XElement root)
+        {
+            string? version = context.Attribute(root, "version");
+            if (version is null)
+            {
+                context.Warn(root, "<scene> has no version; read as version 3");
+                return;
+            }
+            string major = version.Split('.')[0].Trim();
+            if (major != "3") throw context.Error(root, $"scene version \"{MitsubaContext.Shorten(version)}\" is not supported; expected 3.x (Mitsuba 3)");
+        }
+
+        private static void Unsupported(MitsubaContext context, MitsubaPlugin plugin, params string[] supported) =>
+            throw UnsupportedType(context, plugin, supported);
+
+        private static SceneLoadException UnsupportedType(MitsubaContext context, MitsubaPlugin plugin, params string[] supported) =>
+            context.Error(plugin.Element, $"<{plugin.Tag} type=\"{MitsubaContext.Shorten(plugin.Type)}\"> is not supported; expected type {string.Join(", ", supported.Select(s => $"\"{s}\""))}");
+
+        private string Integrator(XElement element)
+        {
+            var plugin = new MitsubaPlugin(context, element);
+            if (!Kernels.TryGetValue(plugin.Type, out string? kernel)) Unsupported(context, plugin, [.. Kernels.Keys]);
+            plugin.CheckChildren();
+            int maxDepth = plugin.Integer("max_depth", -1, -1, int.MaxValue);
+            if (plugin.Type == "path" && maxDepth != -1)
+                context.Warn(element, $"max_depth {maxDepth} is not honoured: the path tracer ends paths by Russian roulette only, as with max_depth -1");
+            plugin.WarnUnused();
+            return kernel!;
+        }
+
+        /// <summary>The <c>perspective</c> sensor with its <c>film</c> and <c>sampler</c>: the camera, the image size and the sample count.</summary>
+        private void Sensor(XElement element, Scene scene)
+        {
+            var plugin = new MitsubaPlugin(context, element);
+            if (plugin.Type != "perspective") Unsupported(context, plugin, "perspective");
+            plugin.CheckChildren("film", "sampler");
+            if (plugin.Has("focal_length")) throw context.Error(element, "focal_length is not supported; give the field of view as <float name=\"fov\">");
+            float fov = plugin.Float("fov", 90);
+            if (!(fov > 0 && fov < 180)) throw context.Error(element, $"fov {fov} must be between 0 and 180 degrees");
+            string axisName = plugin.String("fov_axis") ?? "x";
+            FovAxis axis = axisName switch
+            {
+                "x" => FovAxis.X,
+                "y" => FovAxis.Y,
+                "diagonal" => FovAxis.Diagonal,
+                "smaller" => FovAxis.Smaller,
+                "larger" => FovAxis.Larger,
+                _ => throw context.Error(element, $"fov_axis \"{MitsubaContext.Shorten(axisName)}\" is not one of x, y, diagonal, smaller, larger"),
+            };
+            Matrix4x4 toWorld = plugin.Transform("to_world");
+            Vector3 position = Vector3.Transform(Vector3.Zero, toWorld);
+            Vector3 forward = Vector3.TransformNormal(Vector3.UnitZ, toWorld);
+            Vector3 up = Vector3.TransformNormal(Vector3.UnitY, toWorld);
+            Vector3 left = Vector3.TransformNormal(Vector3.UnitX, toWorld);
+            if (Vector3.Dot(left, Vector3.Cross(up, forward)) < 0)
+                context.Warn(element, "the sensor's to_world mirrors the image; the camera is not mirrored");
+            try
+            {
+                scene.Camera = new Camera(position, position + forward, up, fov, axis);
+            }
+            catch (ArgumentException e)
+            {
+                throw context.Error(element, $"bad sensor: {e.Message}");
+            }
+            foreach ((XElement film, _) in plugin.ChildrenOf("film")) Film(film, scene);
+            foreach ((XElement sampler, _) in plugin.ChildrenOf("sampler")) Sampler(sampler, scene);
+            plugin.WarnUnused();
+        }
+
+        private void Film(XElement element, Scene scene)
+        {
+            var plugin = new MitsubaPlugin(context, element);
+            if (plugin.Type != "hdrfilm") Unsupported(context, plugin, "hdrfilm");
+            plugin.CheckChildren("rfilter");
+            // Mitsuba's defaults: 768 x 576.
+            scene.DefaultWidth = plugin.Integer("width", 768, 1, MaxFilmSize);
+            scene.DefaultHeight = plugin.Integer("height", 576, 1, MaxFilmSize);
+            foreach ((XElement filter, _) in plugin.ChildrenOf("rfilter"))
+            {
+                var rfilter = new MitsubaPlugin(context, filter);
+                rfilter.CheckChildren();
+                if (rfilter.Type != "box")
+                    context.Warn(filter, $"rfilter \"{MitsubaContext.Shorten(rfilter.Type)}\" is not supported; pixels are box filtered");
+                rfilter.WarnUnused();
+            }
+            plugin.WarnUnused();
+        }
+
+        private void Sampler(XElement element, Scene scene)
+        {
+            var plugin = new MitsubaPlugin(context, element);
+            plugin.CheckChildren();
+            if (plugin.Type != "independent")
+                context.Warn(element, $"sampler \"{MitsubaContext.Shorten(plugin.Type)}\" is not supported; samples are independent");
+            scene.DefaultSamplesPerPixel = plugin.Integer("sample_count", 4, 1, MaxSampleCount);
+            plugin.WarnUnused();
+        }
+
+        /// <summary>A BSDF as a framework material, made once per element however many shapes refer to it.</summary>
+        private Material Material(XElement element)
+        {
+            if (materials.TryGetValue(element, out Material? known)) return known;
+            if (!building.Add(element)) throw context.Error(element, "this <bsdf> contains itself (through a ref)");
+            var plugin = new MitsubaPlugin(context, element);
+            string name = plugin.DisplayName;
+            Material material;
+            switch (plugin.Type)
+            {
+                case "diffuse":
+                    plugin.CheckChildren();
+                    // Mitsuba's diffuse is one-sided: its back reflects nothing. Default reflectance 0.5.
+                    material = new Material { albedo = plugin.Color("reflectance", new Vector3(0.5f)), twoSided = false, Name = name };
+                    break;
+                case "conductor":
+                    plugin.CheckChildren();
+                    string preset = plugin.String("material") ?? "none";
+                    if (preset != "none")
+                        throw context.Error(element, $"conductor material \"{MitsubaContext.Shorten(preset)}\" is not supported; only \"none\" (a perfect mirror tinted by specular_reflectance)");
+                    material = new Material { albedo = plugin.Color("specular_reflectance", Vector3.One), reflectivity = 1, twoSided = false, Name = name };
+                    break;
+                case "dielectric":
+                    plugin.CheckChildren();
+                    // Mitsuba's defaults: BK7 glass inside, air outside.
+                    float inside = Ior(plugin, "int_ior", 1.5046f), outside = Ior(plugin, "ext_ior", 1.000277f);
+                    material = PathTracing.Material.Glass(inside / outside, name);
+                    break;
+                case "twosided":
+                    plugin.CheckChildren("bsdf");
+                    var nested = plugin.ChildrenOf("bsdf");
+                    if (nested.Count != 1)
+                        throw context.Error(element, $"twosided needs exactly one nested <bsdf>, found {nested.Count}");
+                    Material front = Material(nested[0].Target);
+                    material = new Material
+                    {
+                        albedo = front.albedo,
+                        emittance = front.emittance,
+                        reflectivity = front.reflectivity,
+                        refractivity = front.refractivity,
+                        ior = front.ior,
+                        twoSided = true,
+                        Name = name,
+                    };
+                    break;
+                default:
+                    throw UnsupportedType(context, plugin, "diffuse", "conductor", "dielectric", "twosided");
+            }
+            plugin.WarnUnused();
+            Validate(material, element);
+            building.Remove(element);
+            materials[element] = material;
+            return material;
+        }
+
+        /// <summary>An index of refraction: a number, or one of the names Mitsuba knows for common media.</summary>
+        private float Ior(MitsubaPlugin plugin, string name, float fallback)
+        {
+            if (!plugin.Has(name)) return fallback;
+            if (plugin.Element.Elements().First(e => context.Attribute(e, "name") == name).Name.LocalName != "string")
+            {
+                float value = plugin.Float(name, fallback);
+                if (!(value > 0)) throw context.Error(plugin.Element, $"{name} {value} must be positive");
+                return value;
+            }
+            string medium = plugin.String(name)!;
+            return medium switch
+            {
+                "vacuum" => 1.0f,
+                "air" => 1.000277f,
+                "water" => 1.3330f,
+                "acrylic glass" => 1.49f,
+                "bk7" => 1.5046f,
+                "diamond" => 2.419f,
+                _ => throw context.Error(plugin.Element, $"{name} \"{MitsubaContext.Shorten(medium)}\" is not a known medium; give a number"),
+            };
+        }
+
+        private void Validate(Material material, XElement at)
+        {
+            try
+            {
+                material.Validate();
+            }
+            catch (ArgumentException e)
+            {
+                throw context.Error(at, e.Message);
+            }
+        }
+
+        /// <summary>A shape, with its BSDF or its area emitter as the material.</summary>
+        private void Shape(XElement element, Scene scene)
+        {
+            var plugin = new MitsubaPlugin(context, element);
+            plugin.CheckChildren("bsdf", "emitter");
+            Shape? made = plugin.Type switch
+            {
+                "rectangle" => Rectangle(plugin),
+                "cube" => Cube(plugin),
+                "sphere" => Sphere(plugin),
+                "obj" => ObjMesh(plugin),
+                _ => null,
+            };
+            Shape shape = made ?? throw UnsupportedType(context, plugin, "rectangle", "cube", "sphere", "obj");
+            try
+            {
+                shape.Validate();
+            }
+            catch (ArgumentException e)
+            {
+                throw context.Error(element, $"bad {plugin.Type}: {e.Message}");
+            }
+
+            var bsdfs = plugin.ChildrenOf("bsdf");
+            var emitters = plugin.ChildrenOf("emitter");
+            if (bsdfs.Count > 1) throw context.Error(bsdfs[1].At, "a shape takes one <bsdf>");
+            if (emitters.Count > 1) throw context.Error(emitters[1].At, "a shape takes one <emitter>");
+            Material? bsdf = bsdfs.Count == 1 ? Material(bsdfs[0].Target) : null;
+            Material material;
+            if (emitters.Count == 1)
+            {
+                material = AreaLight(emitters[0].Target, plugin.DisplayName);
+                if (bsdf is not null && (bsdf.albedo != Vector3.Zero || bsdf.reflectivity > 0 || bsdf.refractivity > 0))
+                    context.Warn(bsdfs[0].At, "the framework's lights reflect nothing; this shape's bsdf is ignored");
+            }
+            else
+            {
+                // Mitsuba gives a shape without a BSDF a diffuse one of reflectance 0.5.
+                material = bsdf ?? new Material { albedo = new Vector3(0.5f), twoSided = false, Name = "default diffuse" };
+            }
+            plugin.WarnUnused();
+            try
+            {
+                scene.Add(shape, material, plugin.Id ?? $"{plugin.Type} (line {MitsubaContext.Line(element)})");
+            }
+            catch (ArgumentException e)
+            {
+                throw context.Error(element, e.Message);
+            }
+        }
+
+        private Material AreaLight(XElement element, string shapeName)
+        {
+            var plugin = new MitsubaPlugin(context, element);
+            if (plugin.Type != "area") Unsupported(context, plugin, "area");
+            plugin.CheckChildren();
+            if (!plugin.Has("radiance")) throw context.Error(element, "an area emitter needs a 'radiance'");
+            Material light = PathTracing.Material.Light(plugin.Color("radiance", Vector3.Zero), plugin.Id ?? $"light ({shapeName})");
+            plugin.WarnUnused();
+            Validate(light, element);
+            return light;
+        }
+
+        /// <summary>A <c>constant</c> emitter: radiance from every direction that leaves the scene (added, if there are several).</summary>
+        private void Environment(XElement element, Scene scene)
+        {
+            var plugin = new MitsubaPlugin(context, element);
+            if (plugin.Type == "area") throw context.Error(element, "an area emitter must be inside the <shape> that emits");
+            if (plugin.Type != "constant") Unsupported(context, plugin, "constant");
+            plugin.CheckChildren();
+            Vector3 radiance = plugin.Color("radiance", Vector3.One);
+            if (!(radiance.X >= 0 && radiance.Y >= 0 && radiance.Z >= 0)) throw context.Error(element, $"radiance {radiance} must not be negative");
+            scene.environment += radiance;
+            plugin.WarnUnused();
+        }
+
+        private static bool FlipNormals(MitsubaPlugin plugin) => plugin.Boolean("flip_normals", false);
+
+        private Shape Rectangle(MitsubaPlugin plugin)
+        {
+            Matrix4x4 toWorld = plugin.Transform("to_world");
+            // Flipping z first turns the normal around; FromTransform keeps the transformed +z as the front.
+            if (FlipNormals(plugin)) toWorld = Transforms.Scale(1, 1, -1) * toWorld;
+            return PathTracing.Rectangle.FromTransform(toWorld);
+        }
+
+        private Shape Cube(MitsubaPlugin plugin)
+        {
+            if (FlipNormals(plugin)) throw context.Error(plugin.Element, "flip_normals is not supported for a cube");
+            return new Box(plugin.Transform("to_world"));
+        }
+
+        /// <summary>A sphere of <c>center</c> and <c>radius</c>, moved by a <c>to_world</c> that may only rotate, scale uniformly and translate.</summary>
+        private Shape Sphere(MitsubaPlugin plugin)
+        {
+            if (FlipNormals(plugin)) throw context.Error(plugin.Element, "flip_normals is not supported for a sphere");
+            Vector3 center = plugin.Point("center", Vector3.Zero);
+            float radius = plugin.Float("radius", 1);
+            if (!(radius > 0)) throw context.Error(plugin.Element, $"radius {radius} must be positive");
+            Matrix4x4 m = plugin.Transform("to_world");
+            Vector3 x = new(m.M11, m.M12, m.M13), y = new(m.M21, m.M22, m.M23), z = new(m.M31, m.M32, m.M33);
+            float scale = x.Length();
+            const float tolerance = 1e-4f;
+            bool similar = scale > 0 && float.IsFinite(scale)
+                && MathF.Abs(y.Length() - scale) <= tolerance * scale && MathF.Abs(z.Length() - scale) <= tolerance * scale
+                && MathF.Abs(Vector3.Dot(x, y)) <= tolerance * scale * scale && MathF.Abs(Vector3.Dot(y, z)) <= tolerance * scale * scale
+                && MathF.Abs(Vector3.Dot(z, x)) <= tolerance * scale * scale;
+            if (!similar)
+                throw context.Error(plugin.Element, "a sphere's to_world may only scale uniformly, rotate and translate (a sphere stays a sphere)");
+            return new PathTracing.Sphere(Vector3.Transform(center, m), radius * scale);
+        }
+
+        private Shape ObjMesh(MitsubaPlugin plugin)
+        {
+            if (FlipNormals(plugin)) throw context.Error(plugin.Element, "flip_normals is not supported for an obj");
+            string filename = plugin.String("filename") ?? throw context.Error(plugin.Element, "an obj shape needs <string name=\"filename\">");
+            bool faceNormals = plugin.Boolean("face_normals", false);
+            plugin.Boolean("flip_tex_coords", true); // Texture coordinates are not used, so their orientation does not matter.
+            Matrix4x4 toWorld = plugin.Transform("to_world");
+            string file;
+            try
+            {
+                file = Path.GetFullPath(Path.Combine(context.Folder, filename));
+            }
+            catch (Exception e) when (e is ArgumentException or NotSupportedException or PathTooLongException)
+            {
+                throw context.Error(plugin.Element, $"bad OBJ file name \"{MitsubaContext.Shorten(filename)}\": {e.Message}");
+            }
+            if (!File.Exists(file)) throw context.Error(plugin.Element, $"OBJ file \"{MitsubaContext.Shorten(filename)}\" not found (looked for {file})");
+            if (!meshes.TryGetValue((file, faceNormals), out Mesh? mesh))
+            {
+                mesh = ObjLoader.Load(file, faceNormals, context.Warnings);
+                meshes[(file, faceNormals)] = mesh;
+            }
+            return mesh.Transformed(toWorld);
+        }
+    }
+}

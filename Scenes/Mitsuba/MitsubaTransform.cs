@@ -1,0 +1,97 @@
+using System.Numerics;
+using System.Xml.Linq;
+
+namespace PathTracing.Scenes.Mitsuba;
+
+/// <summary>
+/// Mitsuba's <c>&lt;transform&gt;</c>: <c>translate</c>, <c>scale</c>, <c>rotate</c>, <c>lookat</c> and
+/// <c>matrix</c>, each applied after the ones before it. System.Numerics multiplies row vectors, so the
+/// matrices compose left to right in document order (see <see cref="Transforms"/>).
+/// </summary>
+internal static class MitsubaTransform
+{
+    public static Matrix4x4 Parse(MitsubaContext context, XElement transform)
+    {
+        Matrix4x4 result = Matrix4x4.Identity;
+        foreach (XElement step in transform.Elements())
+        {
+            result *= step.Name.LocalName switch
+            {
+                "translate" => Translate(context, step),
+                "scale" => Scale(context, step),
+                "rotate" => Rotate(context, step),
+                "lookat" => LookAt(context, step),
+                "matrix" => Matrix(context, step),
+                _ => throw context.Error(step, $"unknown transform element <{MitsubaContext.Shorten(step.Name.LocalName)}>; expected translate, scale, rotate, lookat or matrix"),
+            };
+        }
+        // Shapes move points with Vector3.Transform, which ignores the last column: it must be (0, 0, 0, 1).
+        if (result.M14 != 0 || result.M24 != 0 || result.M34 != 0 || result.M44 != 1)
+            throw context.Error(transform, "a projective transform (a <matrix> whose last row is not 0 0 0 1) is not supported");
+        return result;
+    }
+
+    private static Matrix4x4 Translate(MitsubaContext context, XElement step)
+    {
+        context.CheckAttributes(step, "x", "y", "z", "value");
+        Vector3 t = context.PointAttributes(step, 0);
+        return Transforms.Translate(t.X, t.Y, t.Z);
+    }
+
+    /// <summary><c>value</c> scales uniformly (one number) or per axis (three); <c>x</c>, <c>y</c>, <c>z</c> default to 1.</summary>
+    private static Matrix4x4 Scale(MitsubaContext context, XElement step)
+    {
+        context.CheckAttributes(step, "x", "y", "z", "value");
+        Vector3 s = context.PointAttributes(step, 1, allowOneValue: true);
+        return Transforms.Scale(s.X, s.Y, s.Z);
+    }
+
+    /// <summary>A right-handed rotation by <c>angle</c> degrees about the axis (<c>x</c>, <c>y</c>, <c>z</c>, or <c>value</c>).</summary>
+    private static Matrix4x4 Rotate(MitsubaContext context, XElement step)
+    {
+        context.CheckAttributes(step, "x", "y", "z", "value", "angle");
+        string angleText = context.Attribute(step, "angle") ?? throw context.Error(step, "<rotate> needs an 'angle' in degrees");
+        float angle = context.Float(step, "angle", angleText);
+        Vector3 axis = context.PointAttributes(step, 0);
+        if (!(axis.Length() > 0) || !float.IsFinite(axis.Length())) throw context.Error(step, "<rotate> needs a non-zero axis (x, y, z)");
+        return Transforms.Rotate(axis, angle);
+    }
+
+    /// <summary>
+    /// Mitsuba's <c>lookat</c>: the local +z axis points from <c>origin</c> to <c>target</c>, +y is <c>up</c>
+    /// made perpendicular, and +x is Cross(up, forward), the camera's left.
+    /// </summary>
+    private static Matrix4x4 LookAt(MitsubaContext context, XElement step)
+    {
+        context.CheckAttributes(step, "origin", "target", "up");
+        Vector3 origin = context.Triple(step, "origin", context.RequireAttribute(step, "origin"));
+        Vector3 target = context.Triple(step, "target", context.RequireAttribute(step, "target"));
+        Vector3 up = context.Triple(step, "up", context.RequireAttribute(step, "up"));
+        Vector3 forward = target - origin;
+        if (!(forward.Length() > 0) || !float.IsFinite(forward.Length())) throw context.Error(step, "<lookat> origin and target must be distinct");
+        forward = Vector3.Normalize(forward);
+        Vector3 left = Vector3.Cross(up, forward);
+        if (!(left.Length() > 1e-6f * up.Length()) || !float.IsFinite(left.Length()))
+            throw context.Error(step, "<lookat> up must not be zero or parallel to the viewing direction");
+        left = Vector3.Normalize(left);
+        Vector3 trueUp = Vector3.Cross(forward, left);
+        return new Matrix4x4(
+            left.X, left.Y, left.Z, 0,
+            trueUp.X, trueUp.Y, trueUp.Z, 0,
+            forward.X, forward.Y, forward.Z, 0,
+            origin.X, origin.Y, origin.Z, 1);
+    }
+
+    /// <summary>Sixteen numbers, row by row, of a matrix acting on column vectors (Mitsuba's convention): the transpose of System.Numerics's.</summary>
+    private static Matrix4x4 Matrix(MitsubaContext context, XElement step)
+    {
+        context.CheckAttributes(step, "value");
+        float[] m = context.Numbers(step, "value", context.RequireAttribute(step, "value"));
+        if (m.Length != 16) throw context.Error(step, $"<matrix> needs 16 numbers, found {m.Length}");
+        return Matrix4x4.Transpose(new Matrix4x4(
+            m[0], m[1], m[2], m[3],
+            m[4], m[5], m[6], m[7],
+            m[8], m[9], m[10], m[11],
+            m[12], m[13], m[14], m[15]));
+    }
+}

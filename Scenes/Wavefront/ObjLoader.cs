@@ -1,0 +1,227 @@
+using System.Globalization;
+using System.Numerics;
+
+namespace PathTracing.Scenes.Wavefront;
+
+/// <summary>
+/// Reads a Wavefront OBJ file into a <see cref="Mesh"/>: <c>v</c>, <c>vn</c>, <c>vt</c> and <c>f</c>
+/// (polygons are split into triangle fans; <c>v</c>, <c>v/vt</c>, <c>v//vn</c>, <c>v/vt/vn</c>; negative
+/// indices count back from the last vertex). Groups, objects, smoothing groups and materials carry nothing
+/// the framework uses and are skipped. Normals follow Mitsuba's <c>obj</c> shape: with
+/// <c>face_normals</c> every triangle is flat; otherwise the file's <c>vn</c>, or, where a face gives none,
+/// angle-weighted vertex normals (<see cref="VertexNormals"/>).
+/// </summary>
+public static class ObjLoader
+{
+    /// <summary>The most vertices or triangles a file may hold, so a corrupt file cannot exhaust memory.</summary>
+    public const int MaxElements = 1 << 24;
+
+    /// <summary>Loads <paramref name="path"/>; any problem is a <see cref="SceneLoadException"/> naming the file and line.</summary>
+    public static Mesh Load(string path, bool faceNormals, List<string>? warnings = null)
+    {
+        string text;
+        try
+        {
+            text = File.ReadAllText(path);
+        }
+        catch (Exception e) when (e is IOException or UnauthorizedAccessException or ArgumentException or NotSupportedException)
+        {
+            throw new SceneLoadException(path, 0, $"cannot read the OBJ file: {e.Message}");
+        }
+        return Parse(text, path, faceNormals, warnings);
+    }
+
+    /// <summary>Parses OBJ text; <paramref name="file"/> names it in errors and is the mesh's name.</summary>
+    public static Mesh Parse(string text, string file, bool faceNormals, List<string>? warnings = null)
+    {
+        var positions = new List<Vector3>();
+        var normals = new List<Vector3>();
+        int texCoords = 0;
+        // One corner of a triangle: the position and the file's normal (-1: none) it uses.
+        var corners = new List<(int V, int N)>();
+        int triangles = 0;
+        var unknown = new HashSet<string>(StringComparer.Ordinal);
+        var polygon = new List<(int V, int N)>();
+        int lineNumber = 0;
+        foreach (ReadOnlySpan<char> rawLine in text.AsSpan().EnumerateLines())
+        {
+            lineNumber++;
+            ReadOnlySpan<char> line = rawLine;
+            int hash = line.IndexOf('#');
+            if (hash >= 0) line = line[..hash];
+            line = line.Trim();
+            if (line.IsEmpty) continue;
+            var tokens = new Tokens(line);
+            ReadOnlySpan<char> keyword = tokens.Next();
+            switch (keyword)
+            {
+                case "v":
+                    if (positions.Count >= MaxElements) throw new SceneLoadException(file, lineNumber, $"more than {MaxElements} vertices");
+                    positions.Add(ReadVector(ref tokens, file, lineNumber, "vertex position"));
+                    break;
+                case "vn":
+                    if (normals.Count >= MaxElements) throw new SceneLoadException(file, lineNumber, $"more than {MaxElements} normals");
+                    Vector3 n = ReadVector(ref tokens, file, lineNumber, "vertex normal");
+                    if (!(n.Length() > 0)) throw new SceneLoadException(file, lineNumber, "vertex normal has zero length");
+                    normals.Add(Vector3.Normalize(n));
+                    break;
+                case "vt":
+                    texCoords++;
+                    break;
+                case "f":
+                    polygon.Clear();
+                    while (tokens.HasMore)
+                    {
+                        if (polygon.Count >= 1024) throw new SceneLoadException(file, lineNumber, "a face with more than 1024 corners");
+                        polygon.Add(ReadCorner(tokens.Next(), positions.Count, texCoords, normals.Count, file, lineNumber));
+                    }
+                    if (polygon.Count < 3)
+                        throw new SceneLoadException(file, lineNumber, $"a face needs at least 3 corners, found {polygon.Count}");
+                    for (int i = 1; i + 1 < polygon.Count; i++)
+                    {
+                        if (triangles >= MaxElements) throw new SceneLoadException(file, lineNumber, $"more than {MaxElements} triangles");
+                        Vector3 a = positions[polygon[0].V], b = positions[polygon[i].V], c = positions[polygon[i + 1].V];
+                        Vector3 e1 = b - a, e2 = c - a;
+                        // Rounding leaves a cross product near 1e-7 of |e|^2 for collinear corners; below 1e-6 the triangle has no area.
+                        if (!(Vector3.Cross(e1, e2).Length() > 1e-6f * (e1.LengthSquared() + e2.LengthSquared())))
+                            throw new SceneLoadException(file, lineNumber, $"degenerate triangle (corners {a}, {b}, {c} have no area)");
+                        corners.Add(polygon[0]);
+                        corners.Add(polygon[i]);
+                        corners.Add(polygon[i + 1]);
+                        triangles++;
+                    }
+                    break;
+                case "o" or "g" or "s" or "usemtl" or "mtllib" or "l" or "p":
+                    break;
+                default:
+                    if (unknown.Count < 8 && unknown.Add(keyword.ToString()))
+                        warnings?.Add($"{file}:{lineNumber}: OBJ statement '{Shorten(keyword)}' is not supported; skipped");
+                    break;
+            }
+        }
+        if (triangles == 0) throw new SceneLoadException(file, lineNumber, "the OBJ file has no faces");
+        return Build(positions, normals, corners, faceNormals, Path.GetFileName(file));
+    }
+
+    /// <summary>
+    /// Makes the mesh's vertex arrays: one vertex per distinct (position, normal) pair, so a position whose
+    /// corners have different normals is split into several vertices.
+    /// </summary>
+    private static Mesh Build(List<Vector3> positions, List<Vector3> fileNormals, List<(int V, int N)> corners, bool faceNormals, string name)
+    {
+        var indices = new int[corners.Count];
+        if (faceNormals)
+        {
+            // Flat triangles need positions only; drop the vertices no face uses.
+            var remap = new Dictionary<int, int>();
+            var used = new List<Vector3>();
+            for (int i = 0; i < corners.Count; i++)
+            {
+                if (!remap.TryGetValue(corners[i].V, out int index))
+                {
+                    index = used.Count;
+                    remap[corners[i].V] = index;
+                    used.Add(positions[corners[i].V]);
+                }
+                indices[i] = index;
+            }
+            return new Mesh(used, indices, null, faceNormals: true, name);
+        }
+        Vector3[]? computed = null;
+        foreach (var corner in corners)
+        {
+            if (corner.N < 0)
+            {
+                computed = VertexNormals.AngleWeighted(positions, corners.Select(c => c.V).ToArray());
+                break;
+            }
+        }
+        var vertexOf = new Dictionary<(int, int), int>();
+        var meshPositions = new List<Vector3>();
+        var meshNormals = new List<Vector3>();
+        for (int i = 0; i < corners.Count; i++)
+        {
+            if (!vertexOf.TryGetValue(corners[i], out int index))
+            {
+                index = meshPositions.Count;
+                vertexOf[corners[i]] = index;
+                meshPositions.Add(positions[corners[i].V]);
+                meshNormals.Add(corners[i].N >= 0 ? fileNormals[corners[i].N] : computed![corners[i].V]);
+            }
+            indices[i] = index;
+        }
+        return new Mesh(meshPositions, indices, meshNormals, faceNormals: false, name);
+    }
+
+    private static Vector3 ReadVector(ref Tokens tokens, string file, int line, string what)
+    {
+        float x = ReadFloat(ref tokens, file, line, what), y = ReadFloat(ref tokens, file, line, what), z = ReadFloat(ref tokens, file, line, what);
+        return new Vector3(x, y, z);
+    }
+
+    private static float ReadFloat(ref Tokens tokens, string file, int line, string what)
+    {
+        if (!tokens.HasMore) throw new SceneLoadException(file, line, $"{what} needs 3 numbers");
+        ReadOnlySpan<char> token = tokens.Next();
+        if (!float.TryParse(token, NumberStyles.Float, CultureInfo.InvariantCulture, out float value))
+            throw new SceneLoadException(file, line, $"{what}: '{Shorten(token)}' is not a number");
+        if (!float.IsFinite(value)) throw new SceneLoadException(file, line, $"{what}: '{Shorten(token)}' is not a finite number");
+        return value;
+    }
+
+    /// <summary>One face corner <c>v</c>, <c>v/vt</c>, <c>v//vn</c> or <c>v/vt/vn</c>, as 0-based position and normal (-1: none) indices.</summary>
+    private static (int V, int N) ReadCorner(ReadOnlySpan<char> token, int positionCount, int texCoordCount, int normalCount, string file, int line)
+    {
+        int firstSlash = token.IndexOf('/');
+        ReadOnlySpan<char> v = firstSlash < 0 ? token : token[..firstSlash];
+        ReadOnlySpan<char> vt = default, vn = default;
+        if (firstSlash >= 0)
+        {
+            ReadOnlySpan<char> rest = token[(firstSlash + 1)..];
+            int secondSlash = rest.IndexOf('/');
+            vt = secondSlash < 0 ? rest : rest[..secondSlash];
+            if (secondSlash >= 0) vn = rest[(secondSlash + 1)..];
+            if (vn.IndexOf('/') >= 0) throw new SceneLoadException(file, line, $"face corner '{Shorten(token)}' has too many '/'");
+        }
+        int position = Index(v, positionCount, "vertex", token, file, line);
+        if (!vt.IsEmpty) Index(vt, texCoordCount, "texture coordinate", token, file, line);
+        int normal = vn.IsEmpty ? -1 : Index(vn, normalCount, "normal", token, file, line);
+        return (position, normal);
+    }
+
+    private static int Index(ReadOnlySpan<char> text, int count, string what, ReadOnlySpan<char> token, string file, int line)
+    {
+        if (!int.TryParse(text, NumberStyles.AllowLeadingSign, CultureInfo.InvariantCulture, out int index) || index == 0)
+            throw new SceneLoadException(file, line, $"face corner '{Shorten(token)}': '{Shorten(text)}' is not a {what} index (1-based, or negative to count back)");
+        // OBJ indices start at 1; -1 is the last one defined so far.
+        long i = index > 0 ? index - 1L : count + (long)index;
+        if (i < 0 || i >= count)
+            throw new SceneLoadException(file, line, $"face corner '{Shorten(token)}': {what} index {index} is out of range (there are {count} so far)");
+        return (int)i;
+    }
+
+    private static string Shorten(ReadOnlySpan<char> text)
+    {
+        var s = new string(text.Length > 40 ? text[..40] : text);
+        var clean = new string(s.Select(c => char.IsControl(c) ? '?' : c).ToArray());
+        return text.Length > 40 ? clean + "..." : clean;
+    }
+
+    /// <summary>The white-space separated tokens of one line.</summary>
+    private ref struct Tokens(ReadOnlySpan<char> line)
+    {
+        private ReadOnlySpan<char> rest = line;
+
+        public readonly bool HasMore => !rest.TrimStart().IsEmpty;
+
+        public ReadOnlySpan<char> Next()
+        {
+            rest = rest.TrimStart();
+            int end = 0;
+            while (end < rest.Length && !char.IsWhiteSpace(rest[end])) end++;
+            ReadOnlySpan<char> token = rest[..end];
+            rest = rest[end..];
+            return token;
+        }
+    }
+}
