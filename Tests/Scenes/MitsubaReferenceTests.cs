@@ -1,0 +1,115 @@
+using PathTracing.Imaging;
+using PathTracing.Rendering;
+using PathTracing.Statistics;
+using Xunit;
+
+namespace PathTracing.Tests.Scenes;
+
+/// <summary>
+/// Every shared Mitsuba scene, loaded from its file and rendered with its kernel, agrees with Mitsuba's
+/// converged reference (8192 spp). <see cref="ImageComparison"/> scores 8x8 blocks: |z| &lt; 6 per block
+/// and channel, mean z^2 within its chi-square bound, and the whole image's energy within 6 standard
+/// errors. Each test also checks that the same render does not agree with the reference made 5% brighter,
+/// so the sample count chosen is enough to catch a 5% error.
+/// </summary>
+[Trait("Category", "Reference")]
+public sealed class MitsubaReferenceTests(ITestOutputHelper output)
+{
+    [Theory]
+    [InlineData("method2", 64)]
+    [InlineData("method1", 128)]
+    public void Cbox_boxes_direct_light_matches_Mitsubas_direct_integrator(string kernel, int spp)
+    {
+        Scene scene = SceneFiles.Load("cbox-boxes.xml");
+        Check($"cbox-boxes {kernel} {spp} spp", SceneFiles.Render(scene, kernel, spp), SceneFiles.Reference("cbox-boxes.direct.pfm"));
+    }
+
+    [Fact]
+    public void Cbox_boxes_path_traced_matches_Mitsubas_path_integrator()
+    {
+        Scene scene = SceneFiles.Load("cbox-boxes.xml");
+        Assert.Equal("pathtracer", scene.DefaultKernel);
+        Check("cbox-boxes pathtracer 64 spp", SceneFiles.Render(scene, scene.DefaultKernel!, 64), SceneFiles.Reference("cbox-boxes.path.pfm"));
+    }
+
+    [Fact]
+    public void Icosphere_mirror_path_traced_matches_Mitsuba()
+    {
+        Scene scene = SceneFiles.Load("icosphere-mirror.xml");
+        Check("icosphere-mirror pathtracer 64 spp", SceneFiles.Render(scene, "pathtracer", 64), SceneFiles.Reference("icosphere-mirror.path.pfm"));
+    }
+
+    /// <summary>
+    /// furnace.xml: a sphere of albedo 0.5 under radiance 1 converges to exactly 0.5 (Mitsuba's diffuse is
+    /// one-sided and the sphere is closed, so each bounce keeps half), and every pixel that misses it to 1.
+    /// Pixels whose four corners all see the sphere are tested, each by |z| &lt; 5.5 (about 1,900 pixels,
+    /// so a correct kernel exceeds it with probability below 1e-4), and all together: their summed error
+    /// over its summed variance |z| &lt; 4. At 256 spp that pooled standard error is about 0.1% of 0.5, so a
+    /// 5% error would be a z near 50. Pixels whose corners all miss must be exactly 1.
+    /// </summary>
+    [Fact]
+    public void Furnace_converges_to_half_on_the_sphere_and_one_elsewhere()
+    {
+        Scene scene = SceneFiles.Load("furnace.xml");
+        Assert.Equal(System.Numerics.Vector3.One, scene.environment);
+        Accumulator render = SceneFiles.Render(scene, scene.DefaultKernel!, 256);
+        CameraView view = scene.Camera.ForImage(render.Width, render.Height);
+        int sphere = 0, sky = 0;
+        double sumError = 0, sumVariance = 0, worstZ = 0;
+        for (int y = 0; y < render.Height; y++)
+        {
+            for (int x = 0; x < render.Width; x++)
+            {
+                int corners = 0;
+                for (int c = 0; c < 4; c++)
+                {
+                    Ray ray = view.Generate(x + (c & 1), y + (c >> 1));
+                    scene.Intersect(ref ray);
+                    if (ray.Hit) corners++;
+                }
+                System.Numerics.Vector3 mean = render.Average(x, y), variance = render.VarianceOfMean(x, y);
+                if (corners == 0)
+                {
+                    sky++;
+                    Assert.Equal(1f, mean.X, 1e-5f);
+                    Assert.Equal(1f, mean.Y, 1e-5f);
+                    Assert.Equal(1f, mean.Z, 1e-5f);
+                }
+                else if (corners == 4)
+                {
+                    sphere++;
+                    for (int c = 0; c < 3; c++)
+                    {
+                        double error = mean[c] - 0.5, v = variance[c];
+                        worstZ = Math.Max(worstZ, Math.Abs(error) / Math.Sqrt(v));
+                        sumError += error;
+                        sumVariance += v;
+                    }
+                }
+            }
+        }
+        double pooledZ = sumError / Math.Sqrt(sumVariance);
+        string figures = $"furnace 256 spp: {sphere} sphere pixels, worst |z| {worstZ:F2} (bound 5.5), pooled z {pooledZ:F2} (bound 4), " +
+            $"mean error {sumError / (3 * sphere):+0.00000;-0.00000}; {sky} background pixels exactly 1";
+        output.WriteLine(figures);
+        Assert.True(sphere > 1000 && sky > 1000, figures);
+        Assert.True(worstZ < 5.5 && Math.Abs(pooledZ) < 4, figures);
+    }
+
+    private void Check(string what, Accumulator render, Image reference)
+    {
+        ComparisonResult result = ImageComparison.Compare(render, reference);
+        output.WriteLine($"{what}: {result}");
+        Assert.True(result.Agrees, $"{what}: {result}");
+        ComparisonResult brighter = ImageComparison.Compare(render, Scaled(reference, 1.05f));
+        output.WriteLine($"{what} vs reference x 1.05: {brighter}");
+        Assert.False(brighter.Agrees, $"{what}: too few samples to catch a 5% error: {brighter}");
+    }
+
+    private static Image Scaled(Image image, float factor)
+    {
+        var scaled = new Image(image.Width, image.Height);
+        for (int i = 0; i < image.Pixels.Length; i++) scaled.Pixels[i] = factor * image.Pixels[i];
+        return scaled;
+    }
+}
