@@ -107,7 +107,7 @@ internal sealed class MitsubaPlugin
     public float Float(string name, float fallback)
     {
         XElement? e = Get(name, "float", "integer");
-        return e is null ? fallback : context.Float(e, "value", Value(e));
+        return e is null ? fallback : Named(name, () => context.Float(e, "value", Value(e)));
     }
 
     public int Integer(string name, int fallback, int min, int max)
@@ -143,8 +143,8 @@ internal sealed class MitsubaPlugin
         XElement? e = Get(name, "rgb", "float", "spectrum");
         if (e is null) return fallback;
         string text = Value(e);
-        if (e.Name.LocalName == "rgb") return context.Triple(e, "value", text, allowOne: true);
-        float[] values = context.Numbers(e, "value", text);
+        if (e.Name.LocalName == "rgb") return Named(name, () => context.Triple(e, "value", text, allowOne: true));
+        float[] values = Named(name, () => context.Numbers(e, "value", text));
         if (values.Length != 1)
             throw context.Error(e, $"{name}: only a constant <{e.Name.LocalName}> (one number) is supported; use <rgb> for colours");
         return new Vector3(values[0]);
@@ -156,7 +156,7 @@ internal sealed class MitsubaPlugin
         XElement? e = Get(name, "point", "vector");
         if (e is null) return fallback;
         context.CheckAttributes(e, "name", "value", "x", "y", "z");
-        return context.PointAttributes(e, 0);
+        return Named(name, () => context.PointAttributes(e, 0));
     }
 
     /// <summary>A <c>transform</c> property (identity when absent).</summary>
@@ -166,6 +166,19 @@ internal sealed class MitsubaPlugin
         if (e is null) return Matrix4x4.Identity;
         context.CheckAttributes(e, "name");
         return MitsubaTransform.Parse(context, e);
+    }
+
+    /// <summary>Reads a value, naming the property in the error if it is malformed.</summary>
+    private T Named<T>(string name, Func<T> read)
+    {
+        try
+        {
+            return read();
+        }
+        catch (SceneLoadException e)
+        {
+            throw new SceneLoadException(e.File, e.Line, $"property '{name}' of <{Tag} type=\"{Type}\">: {e.Problem}");
+        }
     }
 
     /// <summary>Warns about every property that nothing read: this loader does not support it, so it has no effect.</summary>

@@ -1,0 +1,320 @@
+using System.Numerics;
+using PathTracing.Scenes;
+using PathTracing.Scenes.Mitsuba;
+using Xunit;
+using static PathTracing.Scenes.Transforms;
+
+namespace PathTracing.Tests.Scenes;
+
+/// <summary>Each element of the Mitsuba subset, and each way a file can be wrong: one error naming the file and the line.</summary>
+public sealed class MitsubaLoaderTests : IDisposable
+{
+    private readonly SceneFiles.TempFolder folder = new();
+
+    public void Dispose() => folder.Dispose();
+
+    private const string Camera = """
+        <sensor type="perspective"><float name="fov" value="40"/>
+          <transform name="to_world"><lookat origin="0, 0, 5" target="0, 0, 0" up="0, 1, 0"/></transform>
+          <film type="hdrfilm"><integer name="width" value="32"/><integer name="height" value="24"/></film>
+        </sensor>
+        """;
+
+    private string Write(string body, string name = "scene.xml") => folder.Write(name, $"<scene version=\"3.0.0\">\n{body}\n</scene>\n");
+
+    private Scene Load(string body) => SceneLibrary.Load(Write(body));
+
+    /// <summary>Loading fails with one SceneLoadException naming the file, <paramref name="line"/> (of the whole file: the body starts on line 2) and <paramref name="problem"/>.</summary>
+    private SceneLoadException Fails(string body, int line, string problem)
+    {
+        string file = Write(body);
+        var e = Assert.Throws<SceneLoadException>(() => SceneLibrary.Load(file));
+        Assert.Equal(file, e.File);
+        Assert.Equal(line, e.Line);
+        Assert.Contains(problem, e.Message);
+        Assert.StartsWith($"{file}:{line}: ", e.Message);
+        return e;
+    }
+
+    private static SceneObject Only(Scene scene) => Assert.Single(scene.Objects);
+
+    private static void Near(Vector3 expected, Vector3 actual, float tolerance = 1e-5f) =>
+        Assert.True(Vector3.Distance(expected, actual) <= tolerance, $"expected {expected}, got {actual}");
+
+    [Fact]
+    public void Integrators_map_to_the_kernels_that_estimate_the_same_thing()
+    {
+        Assert.Equal("pathtracer", Load("""<integrator type="path"><integer name="max_depth" value="-1"/></integrator>""").DefaultKernel);
+        Assert.Equal("method2", Load("""<integrator type="direct"/>""").DefaultKernel);
+        Scene limited = Load("""<integrator type="path"><integer name="max_depth" value="5"/></integrator>""");
+        Assert.Contains(limited.Warnings, w => w.Contains("max_depth 5"));
+        Fails("""<integrator type="volpath"/>""", 2, "<integrator type=\"volpath\"> is not supported");
+    }
+
+    [Fact]
+    public void Sensor_film_and_sampler_give_the_camera_image_size_and_sample_count()
+    {
+        Scene scene = Load("""
+            <sensor type="perspective"><float name="fov" value="39.3"/><string name="fov_axis" value="y"/>
+              <transform name="to_world"><lookat origin="0, 1, 3.9" target="0, 1, 0" up="0, 1, 0"/></transform>
+              <sampler type="independent"><integer name="sample_count" value="17"/></sampler>
+              <film type="hdrfilm"><integer name="width" value="123"/><integer name="height" value="45"/><rfilter type="box"/></film>
+            </sensor>
+            """);
+        Assert.Empty(scene.Warnings);
+        Assert.Equal((123, 45, 17), (scene.DefaultWidth, scene.DefaultHeight, scene.DefaultSamplesPerPixel));
+        Assert.Equal(39.3f, scene.Camera.FovDegrees);
+        Assert.Equal(FovAxis.Y, scene.Camera.Axis);
+        Near(new Vector3(0, 1, 3.9f), scene.Camera.Position);
+        Near(-Vector3.UnitZ, scene.Camera.Forward);
+        Near(Vector3.UnitX, scene.Camera.Right);
+    }
+
+    [Theory]
+    [InlineData("x", FovAxis.X)]
+    [InlineData("y", FovAxis.Y)]
+    [InlineData("diagonal", FovAxis.Diagonal)]
+    [InlineData("smaller", FovAxis.Smaller)]
+    [InlineData("larger", FovAxis.Larger)]
+    public void Fov_axis_names_map_to_FovAxis(string name, FovAxis axis) =>
+        Assert.Equal(axis, Load($"""<sensor type="perspective"><string name="fov_axis" value="{name}"/></sensor>""").Camera.Axis);
+
+    [Fact]
+    public void Harmless_unsupported_things_warn_and_loading_goes_on()
+    {
+        Scene scene = Load("""
+            <sensor type="perspective"><string name="something_unknown" value="1"/>
+              <film type="hdrfilm"><boolean name="sample_border" value="true"/><rfilter type="gaussian"/></film>
+              <sampler type="stratified"><integer name="sample_count" value="8"/></sampler>
+            </sensor>
+            <shape type="sphere" colour="red"/>
+            """);
+        Assert.Equal(8, scene.DefaultSamplesPerPixel);
+        Assert.Contains(scene.Warnings, w => w.Contains("something_unknown") && w.Contains(":2:"));
+        Assert.Contains(scene.Warnings, w => w.Contains("sample_border") && w.Contains(":3:"));
+        Assert.Contains(scene.Warnings, w => w.Contains("rfilter \"gaussian\""));
+        Assert.Contains(scene.Warnings, w => w.Contains("sampler \"stratified\""));
+        Assert.Contains(scene.Warnings, w => w.Contains("attribute 'colour'") && w.Contains(":6:"));
+        Assert.Single(scene.Objects);
+    }
+
+    [Fact]
+    public void Diffuse_conductor_and_dielectric_become_one_sided_diffuse_mirror_and_glass()
+    {
+        Scene scene = Load("""
+            <shape type="sphere"><bsdf type="diffuse"><rgb name="reflectance" value="0.1, 0.2, 0.3"/></bsdf></shape>
+            <shape type="sphere"><bsdf type="diffuse"/></shape>
+            <shape type="sphere"><bsdf type="conductor"><string name="material" value="none"/><rgb name="specular_reflectance" value="0.9, 0.3, 0.3"/></bsdf></shape>
+            <shape type="sphere"><bsdf type="dielectric"><float name="int_ior" value="1.5"/><float name="ext_ior" value="1.25"/></bsdf></shape>
+            <shape type="sphere"><bsdf type="dielectric"><string name="int_ior" value="water"/><string name="ext_ior" value="vacuum"/></bsdf></shape>
+            <shape type="sphere"><bsdf type="diffuse"><float name="reflectance" value="0.25"/></bsdf></shape>
+            """);
+        Material[] m = scene.Objects.Select(o => o.Material).ToArray();
+        Assert.Equal(new Vector3(0.1f, 0.2f, 0.3f), m[0].albedo);
+        Assert.False(m[0].twoSided);
+        Assert.Equal(new Vector3(0.5f), m[1].albedo);
+        Assert.True(m[2].isMirror);
+        Assert.False(m[2].twoSided);
+        Assert.Equal(new Vector3(0.9f, 0.3f, 0.3f), m[2].albedo);
+        Assert.Equal(1f, m[3].refractivity);
+        Assert.Equal(1.2f, m[3].ior, 1e-6f);
+        Assert.Equal(1.333f, m[4].ior, 1e-6f);
+        Assert.Equal(new Vector3(0.25f), m[5].albedo);
+        Fails("""<shape type="sphere"><bsdf type="conductor"><string name="material" value="Au"/></bsdf></shape>""", 2, "conductor material \"Au\"");
+        Fails("""<shape type="sphere"><bsdf type="plastic"/></shape>""", 2, "<bsdf type=\"plastic\"> is not supported");
+        Fails("""<shape type="sphere"><bsdf type="diffuse"><rgb name="reflectance" value="-1, 0, 0"/></bsdf></shape>""", 2, "albedo");
+    }
+
+    [Fact]
+    public void Twosided_makes_the_wrapped_bsdf_reflect_on_both_sides_and_refs_share_one_material()
+    {
+        Scene scene = Load("""
+            <bsdf type="twosided" id="both"><bsdf type="diffuse"><rgb name="reflectance" value="0.2, 0.4, 0.8"/></bsdf></bsdf>
+            <shape type="sphere"><ref id="both"/></shape>
+            <shape type="cube"><ref name="bsdf" id="both"/></shape>
+            """);
+        Assert.True(scene.Objects[0].Material.twoSided);
+        Assert.Equal(new Vector3(0.2f, 0.4f, 0.8f), scene.Objects[0].Material.albedo);
+        Assert.Same(scene.Objects[0].Material, scene.Objects[1].Material);
+        Fails("""<bsdf type="twosided" id="loop"><ref id="loop"/></bsdf>""", 2, "contains itself");
+        Fails("""<bsdf type="twosided"></bsdf>""", 2, "exactly one nested <bsdf>");
+    }
+
+    [Fact]
+    public void Shapes_are_Mitsubas_rectangle_cube_and_sphere_moved_by_to_world()
+    {
+        Scene scene = Load("""
+            <shape type="rectangle"><transform name="to_world"><scale x="0.25" y="0.2"/><rotate x="1" angle="90"/><translate y="1.99"/></transform></shape>
+            <shape type="cube"><transform name="to_world"><scale value="0.3"/><rotate y="1" angle="-18"/><translate x="0.35" y="0.3" z="0.35"/></transform></shape>
+            <shape type="sphere"><point name="center" x="1" y="2" z="3"/><float name="radius" value="0.5"/>
+              <transform name="to_world"><scale value="2"/><rotate z="1" angle="30"/><translate x="1"/></transform></shape>
+            <shape type="rectangle"><boolean name="flip_normals" value="true"/></shape>
+            """);
+        var rectangle = Assert.IsType<Rectangle>(scene.Objects[0].Shape);
+        Rectangle expected = Rectangle.FromTransform(Scale(0.25f, 0.2f, 1) * RotateX(90) * Translate(0, 1.99f, 0));
+        Near(expected.Corner, rectangle.Corner);
+        Near(expected.U, rectangle.U);
+        Near(expected.V, rectangle.V);
+        Near(-Vector3.UnitY, rectangle.Normal);
+        var box = Assert.IsType<Box>(scene.Objects[1].Shape);
+        Assert.Equal(Scale(0.3f) * RotateY(-18) * Translate(0.35f, 0.3f, 0.35f), box.ToWorld);
+        var sphere = Assert.IsType<Sphere>(scene.Objects[2].Shape);
+        Near(Vector3.Transform(new Vector3(1, 2, 3), Scale(2) * RotateZ(30) * Translate(1, 0, 0)), sphere.Center);
+        Assert.Equal(1f, sphere.Radius, 1e-6f);
+        Near(-Vector3.UnitZ, Assert.IsType<Rectangle>(scene.Objects[3].Shape).Normal);
+        Assert.Equal(new Vector3(0.5f), scene.Objects[0].Material.albedo); // Mitsuba's default BSDF
+        Fails("""<shape type="sphere"><transform name="to_world"><scale x="2"/></transform></shape>""", 2, "may only scale uniformly");
+        Fails("""<shape type="disk"/>""", 2, "<shape type=\"disk\"> is not supported");
+        Fails("""<shape type="rectangle"><transform name="to_world"><scale x="0"/></transform></shape>""", 2, "degenerate");
+        Fails("""<shape type="sphere"><float name="radius" value="-1"/></shape>""", 2, "radius -1 must be positive");
+    }
+
+    [Fact]
+    public void Transform_elements_apply_in_document_order()
+    {
+        Matrix4x4 Of(string steps) => Assert.IsType<Box>(Only(Load($"""<shape type="cube"><transform name="to_world">{steps}</transform></shape>""")).Shape).ToWorld;
+        Assert.Equal(Scale(2) * Translate(1, 0, 0), Of("""<scale value="2"/><translate x="1"/>"""));
+        Assert.Equal(Translate(1, 0, 0) * Scale(2), Of("""<translate x="1"/><scale value="2"/>"""));
+        Assert.Equal(Scale(1, 2, 3), Of("""<scale value="1, 2, 3"/>"""));
+        Assert.Equal(Scale(1, 2, 1), Of("""<scale y="2"/>"""));
+        Assert.Equal(Translate(1, 2, 3), Of("""<translate value="1 2 3"/>"""));
+        Assert.Equal(Rotate(new Vector3(1, 1, 0), 30), Of("""<rotate x="1" y="1" angle="30"/>"""));
+        // Mitsuba's matrix is row-major for column vectors: its last column is the translation.
+        Assert.Equal(Scale(2, 3, 4) * Translate(5, 6, 7), Of("""<matrix value="2 0 0 5  0 3 0 6  0 0 4 7  0 0 0 1"/>"""));
+        Matrix4x4 look = Of("""<lookat origin="1, 2, 3" target="1, 2, 0" up="0, 1, 0"/>""");
+        Near(new Vector3(1, 2, 3), Vector3.Transform(Vector3.Zero, look));
+        Near(-Vector3.UnitZ, Vector3.TransformNormal(Vector3.UnitZ, look));
+        Near(Vector3.UnitY, Vector3.TransformNormal(Vector3.UnitY, look));
+        Near(-Vector3.UnitX, Vector3.TransformNormal(Vector3.UnitX, look)); // +x is the camera's left
+        Fails("""<shape type="cube"><transform name="to_world"><shear value="1"/></transform></shape>""", 2, "unknown transform element <shear>");
+        Fails("""<shape type="cube"><transform name="to_world"><rotate x="1"/></transform></shape>""", 2, "needs an 'angle'");
+        Fails("""<shape type="cube"><transform name="to_world"><rotate angle="10"/></transform></shape>""", 2, "non-zero axis");
+        Fails("""<shape type="cube"><transform name="to_world"><matrix value="1 2 3"/></transform></shape>""", 2, "16 numbers");
+        Fails("""<shape type="cube"><transform name="to_world"><lookat origin="0,0,0" target="0,1,0" up="0,1,0"/></transform></shape>""", 2, "parallel");
+    }
+
+    [Fact]
+    public void Emitters_make_area_lights_and_the_environment()
+    {
+        Scene scene = Load(Camera + """
+            <shape type="rectangle"><bsdf type="diffuse"><rgb name="reflectance" value="0, 0, 0"/></bsdf>
+              <emitter type="area"><rgb name="radiance" value="17, 12, 4"/></emitter></shape>
+            <emitter type="constant"><rgb name="radiance" value="0.5, 1, 2"/></emitter>
+            """);
+        Assert.Empty(scene.Warnings);
+        Assert.Equal(new Vector3(17, 12, 4), Only(scene).Material.emittance);
+        Assert.Equal(new Vector3(0.5f, 1, 2), scene.environment);
+        Assert.Contains(Load("""<shape type="sphere"><bsdf type="diffuse"/><emitter type="area"><rgb name="radiance" value="1"/></emitter></shape>""").Warnings,
+            w => w.Contains("bsdf is ignored"));
+        Fails("""<emitter type="area"><rgb name="radiance" value="1"/></emitter>""", 2, "must be inside the <shape>");
+        Fails("""<shape type="sphere"><emitter type="area"/></shape>""", 2, "needs a 'radiance'");
+        Fails("""<emitter type="point"/>""", 2, "<emitter type=\"point\"> is not supported");
+    }
+
+    [Fact]
+    public void Defaults_are_substituted_for_dollar_names()
+    {
+        Scene scene = Load("""
+            <default name="spp" value="32"/><default name="res" value="48"/>
+            <sensor type="perspective"><sampler type="independent"><integer name="sample_count" value="$spp"/></sampler>
+              <film type="hdrfilm"><integer name="width" value="$res"/><integer name="height" value="$res"/></film></sensor>
+            """);
+        Assert.Equal((48, 48, 32), (scene.DefaultWidth, scene.DefaultHeight, scene.DefaultSamplesPerPixel));
+        Fails("""<shape type="sphere"><float name="radius" value="$nothing"/></shape>""", 2, "'$nothing'");
+        Fails("""<default name="a" value="1"/><default name="a" value="2"/>""", 2, "given twice");
+    }
+
+    [Fact]
+    public void Properties_must_be_well_formed_numbers_of_the_right_kind()
+    {
+        Fails("""<shape type="sphere"><float name="radius" value="abc"/></shape>""", 2, "radius");
+        Fails("""<shape type="sphere"><float name="radius" value="NaN"/></shape>""", 2, "not a finite number");
+        Fails("""<shape type="sphere"><point name="center" x="1" y="Infinity"/></shape>""", 2, "not a finite number");
+        Fails("""<shape type="sphere"><string name="radius" value="1"/></shape>""", 2, "must be <float> or <integer>");
+        Fails("""<shape type="sphere"><float name="radius" value="1"/><float name="radius" value="2"/></shape>""", 2, "given twice");
+        Fails("""<shape type="sphere"><float name="radius"/></shape>""", 2, "needs a 'value'");
+        Fails("""<shape type="sphere"><float value="1"/></shape>""", 2, "needs a 'name'");
+        Fails("""<sensor type="perspective"><film type="hdrfilm"><integer name="width" value="1.5"/></film></sensor>""", 2, "not an integer");
+        Fails("""<shape type="obj"><string name="filename" value="a.obj"/><boolean name="face_normals" value="yes"/></shape>""", 2, "not a boolean");
+        Fails("""<shape type="sphere"><bsdf type="diffuse"><rgb name="reflectance" value="1, 2"/></bsdf></shape>""", 2, "one or three numbers");
+        Fails("""<shape type="sphere"><colour name="c" value="1"/></shape>""", 2, "unknown element <colour>");
+    }
+
+    [Fact]
+    public void Images_and_sample_counts_are_capped_so_a_bad_file_cannot_stall()
+    {
+        Fails("""<sensor type="perspective"><film type="hdrfilm"><integer name="width" value="100000"/></film></sensor>""", 2, $"between 1 and {MitsubaLoader.MaxFilmSize}");
+        Fails("""<sensor type="perspective"><film type="hdrfilm"><integer name="height" value="0"/></film></sensor>""", 2, "height 0");
+        Fails("""<sensor type="perspective"><sampler type="independent"><integer name="sample_count" value="2000000000"/></sampler></sensor>""", 2, "sample_count");
+        Fails("""<sensor type="perspective"><float name="fov" value="180"/></sensor>""", 2, "fov 180");
+    }
+
+    [Fact]
+    public void Refs_and_ids_must_name_one_object_of_the_right_kind()
+    {
+        Fails("""<shape type="sphere"><ref id="missing"/></shape>""", 2, "<ref id=\"missing\"> names nothing");
+        Fails("""<bsdf type="diffuse" id="a"/>""" + "\n" + """<bsdf type="diffuse" id="a"/>""", 3, "id 'a' is already used by the <bsdf> on line 2");
+        Fails("""<emitter type="constant" id="sky"><rgb name="radiance" value="1"/></emitter>""" + "\n" + """<shape type="sphere"><bsdf type="twosided"><ref id="sky"/></bsdf></shape>""",
+            3, "cannot be inside <bsdf type=\"twosided\">");
+        Fails("""<shape type="sphere"><sensor type="perspective"/></shape>""", 2, "a <sensor> cannot be inside <shape");
+    }
+
+    [Fact]
+    public void Broken_xml_and_foreign_files_name_the_line()
+    {
+        string file = folder.Write("broken.xml", "<scene version=\"3.0.0\">\n  <shape type=\"sphere\">\n</scene>\n");
+        var e = Assert.Throws<SceneLoadException>(() => SceneLibrary.Load(file));
+        Assert.Equal(3, e.Line);
+        Assert.Contains("not well-formed XML", e.Message);
+        Fails("""<include filename="other.xml"/>""", 2, "<include> is not supported");
+        string old = folder.Write("old.xml", "<scene version=\"0.6.0\"/>");
+        Assert.Contains("version \"0.6.0\"", Assert.Throws<SceneLoadException>(() => SceneLibrary.Load(old)).Message);
+        string notScene = folder.Write("other.xml", "<html/>");
+        Assert.Contains("expected <scene>", Assert.Throws<SceneLoadException>(() => SceneLibrary.Load(notScene)).Message);
+    }
+
+    [Fact]
+    public void Obj_shapes_load_relative_to_the_scene_file_and_a_missing_one_names_the_scene_line()
+    {
+        folder.Write("tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+        Scene scene = Load("""
+            <shape type="obj"><string name="filename" value="tri.obj"/><boolean name="face_normals" value="true"/>
+              <transform name="to_world"><translate z="2"/></transform></shape>
+            """);
+        var mesh = Assert.IsType<Mesh>(Only(scene).Shape);
+        Assert.True(mesh.FaceNormals);
+        Assert.Equal(new Vector3(1, 0, 2), mesh.Positions[1]);
+        Fails("""<shape type="obj"><string name="filename" value="nothing.obj"/></shape>""", 2, "OBJ file \"nothing.obj\" not found");
+        Fails("""<shape type="obj"/>""", 2, "needs <string name=\"filename\">");
+        folder.Write("bad.obj", "v 0 0 0\nv 1 0 0\nf 1 2 7\n");
+        var e = Assert.Throws<SceneLoadException>(() => Load("""<shape type="obj"><string name="filename" value="bad.obj"/></shape>"""));
+        Assert.EndsWith("bad.obj", e.File);
+        Assert.Equal(3, e.Line);
+    }
+
+    [Fact]
+    public void SceneLibrary_loads_built_in_names_and_xml_files_and_refuses_anything_else()
+    {
+        Assert.Equal("cornell", SceneLibrary.Load("cornell").Name);
+        Scene file = SceneLibrary.Load(SceneFiles.PathOf("cbox-boxes.xml"));
+        Assert.Equal(SceneFiles.PathOf("cbox-boxes.xml"), file.Source);
+        Assert.Empty(file.Warnings);
+        Assert.Throws<SceneLoadException>(() => SceneLibrary.Load(Path.Combine(folder.Path, "none.xml")));
+        Assert.Contains("expected a Mitsuba 3 scene", Assert.Throws<SceneLoadException>(() => SceneLibrary.Load(folder.Write("a.txt", "x"))).Message);
+    }
+
+    [Fact]
+    public void The_shared_scene_files_load_without_warnings()
+    {
+        foreach (string name in new[] { "cbox-boxes.xml", "furnace.xml", "icosphere-mirror.xml" })
+        {
+            Scene scene = SceneFiles.Load(name);
+            Assert.Empty(scene.Warnings);
+            scene.Prepare();
+        }
+        Scene ico = SceneFiles.Load("icosphere-mirror.xml");
+        Assert.Equal((240, 160, 64), (ico.DefaultWidth, ico.DefaultHeight, ico.DefaultSamplesPerPixel));
+        Assert.Equal(1280 + 3 + 1, ico.Prepare().PrimitiveCount);
+        Assert.Equal(1.5f, ico.Objects[3].Material.ior);
+    }
+}
