@@ -99,7 +99,7 @@ public static class ObjLoader
                     break;
             }
         }
-        if (triangles == 0) throw new SceneLoadException(file, lineNumber, "the OBJ file has no faces");
+        if (triangles == 0) throw new SceneLoadException(file, 0, "the OBJ file has no faces");
         return Build(positions, normals, corners, faceNormals, Path.GetFileName(file));
     }
 

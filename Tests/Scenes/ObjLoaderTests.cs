@@ -1,0 +1,185 @@
+using System.Numerics;
+using PathTracing.Scenes;
+using PathTracing.Scenes.Wavefront;
+using Xunit;
+
+namespace PathTracing.Tests.Scenes;
+
+/// <summary>The OBJ reader: every face form, fan triangulation, normals as Mitsuba makes them, and one error per bad line.</summary>
+public sealed class ObjLoaderTests
+{
+    private const string Square = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n";
+
+    private static Mesh Parse(string text, bool faceNormals = false, List<string>? warnings = null) =>
+        ObjLoader.Parse(text, "test.obj", faceNormals, warnings);
+
+    private static SceneLoadException Fails(string text, int line, string problem)
+    {
+        var e = Assert.Throws<SceneLoadException>(() => Parse(text));
+        Assert.Equal("test.obj", e.File);
+        Assert.Equal(line, e.Line);
+        Assert.Contains(problem, e.Message);
+        return e;
+    }
+
+    [Fact]
+    public void Polygons_are_split_into_triangle_fans()
+    {
+        Mesh quad = Parse(Square + "f 1 2 3 4\n", faceNormals: true);
+        Assert.Equal([0, 1, 2, 0, 2, 3], quad.Indices);
+        Mesh pentagon = Parse(Square + "v 0.5 1.5 0\nf 1 2 3 5 4\n", faceNormals: true);
+        Assert.Equal(3, pentagon.TriangleCount);
+    }
+
+    [Fact]
+    public void All_four_corner_forms_and_negative_indices_name_the_same_vertices()
+    {
+        string header = Square + "vt 0 0\nvt 1 0\nvt 1 1\nvn 0 0 1\n";
+        int[] expected = Parse(header + "f 1 2 3\n").Indices.ToArray();
+        Assert.Equal(expected, Parse(header + "f 1/1 2/2 3/3\n").Indices);
+        Assert.Equal(expected, Parse(header + "f 1//1 2//1 3//1\n").Indices);
+        Assert.Equal(expected, Parse(header + "f 1/1/1 2/2/1 3/3/1\n").Indices);
+        Mesh relative = Parse(header + "f -4 -3 -2\n");
+        Assert.Equal(new Vector3(1, 1, 0), relative.Positions[relative.Indices[2]]);
+    }
+
+    [Fact]
+    public void Comments_groups_and_materials_are_skipped_and_unknown_statements_warn()
+    {
+        var warnings = new List<string>();
+        Mesh mesh = Parse("# a comment\nmtllib a.mtl\no thing\ng group\ns 1\nusemtl red\n" + Square + "f 1 2 3 # trailing\nl 1 2\n", warnings: warnings);
+        Assert.Equal(1, mesh.TriangleCount);
+        Assert.Empty(warnings);
+        Parse(Square + "f 1 2 3\ncstype bezier\n", warnings: warnings);
+        Assert.Contains(warnings, w => w.Contains("test.obj:6") && w.Contains("'cstype'"));
+    }
+
+    [Fact]
+    public void Face_normals_make_flat_triangles()
+    {
+        Mesh mesh = Parse(Square + "vn 0 0 1\nf 1//1 2//1 3//1\n", faceNormals: true);
+        Assert.True(mesh.FaceNormals);
+        Assert.Null(mesh.Normals);
+        Assert.Equal(3, mesh.Positions.Count);
+    }
+
+    [Fact]
+    public void A_position_with_different_normals_is_split_into_one_vertex_per_normal()
+    {
+        // Two faces of a cube meeting at the edge 1-2, each with its own normal.
+        Mesh mesh = Parse("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 1 0 -1\nv 1 1 -1\nvn 0 0 1\nvn 1 0 0\nf 1//1 2//1 3//1\nf 2//2 4//2 5//2 3//2\n");
+        Assert.Equal(3 + 4, mesh.Positions.Count);
+        Assert.Equal(mesh.Positions.Count, mesh.Normals!.Count);
+        Assert.Equal(Vector3.UnitZ, mesh.Normals[mesh.Indices[1]]);
+        Assert.Equal(Vector3.UnitX, mesh.Normals[mesh.Indices[3]]);
+        Assert.Equal(mesh.Positions[mesh.Indices[1]], mesh.Positions[mesh.Indices[3]]);
+    }
+
+    [Fact]
+    public void Without_normals_each_vertex_gets_the_angle_weighted_mean_of_its_faces_normals()
+    {
+        // At the origin: face A (normal +z) has a 90 degree corner, face B (normal +y) a 45 degree one, and both
+        // have area 1/2. Angle weights give (0, pi/4, pi/2) ~ (0, 1, 2); area weights would give (0, 1, 1).
+        Mesh mesh = Parse("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nf 1 2 3\nf 1 4 5\n");
+        Vector3 n = mesh.Normals![mesh.Indices[0]];
+        Vector3 expected = Vector3.Normalize(new Vector3(0, 1, 2));
+        Assert.True(Vector3.Distance(expected, n) < 1e-5f, $"expected {expected}, got {n}");
+        Assert.Equal(mesh.Indices[0], mesh.Indices[3]); // one position, one computed normal: not split
+    }
+
+    [Fact]
+    public void Bad_lines_fail_with_the_line_number()
+    {
+        Fails(Square + "f 1 2 9\n", 5, "vertex index 9 is out of range");
+        Fails(Square + "f 1 2 -5\n", 5, "vertex index -5 is out of range");
+        Fails(Square + "f 0 1 2\n", 5, "is not a vertex index");
+        Fails(Square + "f 1//3 2 3\n", 5, "normal index 3 is out of range");
+        Fails(Square + "f 1 2\n", 5, "at least 3 corners");
+        Fails("v 0 0 x\n", 1, "'x' is not a number");
+        Fails("v 0 0\n", 1, "needs 3 numbers");
+        Fails("v 0 nan 0\n", 1, "not a finite number");
+        Fails("v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n", 4, "degenerate triangle");
+        Fails("v 0 0 0\nv 0 0 0\nv 0 1 0\nf 1 2 3\n", 4, "degenerate triangle");
+        Fails("vn 0 0 0\n", 1, "zero length");
+        Fails(Square, 0, "no faces");
+        Fails(Square + "f 1/2/3/4 2 3\n", 5, "too many '/'");
+        Assert.Equal(0, Assert.Throws<SceneLoadException>(() => ObjLoader.Load("/nonexistent/a.obj", false)).Line);
+    }
+
+    /// <summary>
+    /// icosphere.obj is a closed mesh whose vertices lie on the unit sphere, so it lies between the sphere and the
+    /// sphere of its smallest face distance r_min: its area and volume are between those spheres', and a ray
+    /// that hits the analytic sphere hits the mesh at a radius in [r_min, 1] (or misses it only if the ray passes
+    /// outside r_min), while a ray that misses the unit sphere misses the mesh. Rays come from outside, through
+    /// <see cref="Scene.Intersect"/>, so this also checks the mesh in the BVH.
+    /// </summary>
+    [Fact]
+    public void Icosphere_mesh_agrees_with_the_analytic_sphere_within_its_facet_depth()
+    {
+        Mesh mesh = ObjLoader.Load(SceneFiles.PathOf("icosphere.obj"), faceNormals: true);
+        Assert.Equal(1280, mesh.TriangleCount);
+        foreach (Vector3 p in mesh.Positions) Assert.Equal(1f, p.Length(), 1e-5f);
+        double area = 0, volume = 0, rMin = 1;
+        for (int t = 0; t < mesh.TriangleCount; t++)
+        {
+            Vector3 a = mesh.Positions[mesh.Indices[3 * t]], b = mesh.Positions[mesh.Indices[3 * t + 1]], c = mesh.Positions[mesh.Indices[3 * t + 2]];
+            Vector3 cross = Vector3.Cross(b - a, c - a);
+            area += cross.Length() / 2;
+            volume += Vector3.Dot(a, Vector3.Cross(b, c)) / 6; // positive for every face: the winding faces out
+            rMin = Math.Min(rMin, Vector3.Dot(a, Vector3.Normalize(cross)));
+        }
+        Assert.InRange(rMin, 0.98, 1);
+        Assert.InRange(area, 4 * Math.PI * rMin * rMin, 4 * Math.PI);
+        Assert.InRange(volume, 4 * Math.PI / 3 * rMin * rMin * rMin, 4 * Math.PI / 3);
+
+        var meshScene = new Scene("icosphere");
+        meshScene.Add(mesh, Material.Diffuse(Vector3.One));
+        var sphereScene = new Scene("sphere");
+        sphereScene.Add(new Sphere(Vector3.Zero, 1), Material.Diffuse(Vector3.One));
+        meshScene.Prepare();
+        sphereScene.Prepare();
+        var rng = new Rng(5, 0, 0);
+        int both = 0;
+        for (int i = 0; i < 20000; i++)
+        {
+            Vector3 O = 3 * RandomDirection(ref rng);
+            Vector3 target = 1.1f * new Vector3(rng.RandomFloat() * 2 - 1, rng.RandomFloat() * 2 - 1, rng.RandomFloat() * 2 - 1);
+            Vector3 D = Vector3.Normalize(target - O);
+            Ray onMesh = new(O, D), onSphere = new(O, D);
+            meshScene.Intersect(ref onMesh);
+            sphereScene.Intersect(ref onSphere);
+            float miss = Vector3.Cross(D, -O).Length(); // distance of the centre from the ray's line
+            if (!onSphere.Hit)
+            {
+                Assert.False(onMesh.Hit, $"ray {i} misses the sphere but hits the mesh");
+                continue;
+            }
+            if (!onMesh.Hit)
+            {
+                Assert.True(miss >= rMin - 1e-5, $"ray {i} passes {miss} from the centre, inside r_min {rMin}, but misses the mesh");
+                continue;
+            }
+            both++;
+            Assert.InRange(onMesh.I.Length(), rMin - 1e-5, 1 + 1e-5);
+            Assert.True(onMesh.t >= onSphere.t - 1e-5f, $"ray {i} meets the mesh before the sphere around it");
+            Assert.False(onMesh.backFacing);
+        }
+        Assert.True(both > 5000, $"only {both} rays hit both");
+    }
+
+    /// <summary>Without face_normals, the icosphere's computed vertex normals are nearly radial: much closer to the sphere's normal than its facets'.</summary>
+    [Fact]
+    public void Smooth_icosphere_normals_are_close_to_the_spheres()
+    {
+        Mesh smooth = ObjLoader.Load(SceneFiles.PathOf("icosphere.obj"), faceNormals: false);
+        Assert.Equal(642, smooth.Positions.Count);
+        for (int i = 0; i < smooth.Positions.Count; i++)
+            Assert.True(Vector3.Dot(Vector3.Normalize(smooth.Positions[i]), smooth.Normals![i]) > 0.9999f, $"vertex {i}");
+    }
+
+    private static Vector3 RandomDirection(ref Rng rng)
+    {
+        float z = 1 - 2 * rng.RandomFloat(), phi = 2 * MathF.PI * rng.RandomFloat(), s = MathF.Sqrt(1 - z * z);
+        return new Vector3(s * MathF.Cos(phi), s * MathF.Sin(phi), z);
+    }
+}
