@@ -1,0 +1,194 @@
+using System.Numerics;
+using PathTracing.Acceleration;
+using Xunit;
+
+namespace PathTracing.Tests.Acceleration;
+
+/// <summary>
+/// The BVH is an acceleration only: through <see cref="Scene.Intersect"/> and <see cref="Scene.IsOccluded"/>
+/// it must find exactly what a loop over every primitive finds (the same distance, bit for bit, and the same
+/// object), on random triangle soups, spheres and parallelograms, for many seeds and rays of every kind:
+/// from inside and outside, axis-aligned, and with finite lengths.
+/// </summary>
+public sealed class BvhTests
+{
+    /// <summary>One random shape of the scene and the primitive the brute force tests it as.</summary>
+    private readonly record struct Item(Shape Shape, Primitive Primitive);
+
+    private static Item RandomItem(ref Rng rng, int kind, float size)
+    {
+        Vector3 center = P(ref rng);
+        switch (kind)
+        {
+            case 0:
+                Vector3 a = center + size * P(ref rng), b = center + size * P(ref rng), c = center + size * P(ref rng);
+                return new Item(new Triangle(a, b, c), Primitive.Triangle(a, b, c));
+            case 1:
+                float r = size * (0.05f + rng.RandomFloat());
+                return new Item(new Sphere(center, r), Primitive.Sphere(center, r));
+            default:
+                Vector3 u = size * P(ref rng), v = size * P(ref rng);
+                return new Item(new Rectangle(center, u, v), Primitive.Quad(center, u, v));
+        }
+    }
+
+    private static Vector3 P(ref Rng rng) => new(2 * rng.RandomFloat() - 1, 2 * rng.RandomFloat() - 1, 2 * rng.RandomFloat() - 1);
+
+    /// <summary>A random scene of one seed: its kind mix and size vary with the seed, so some are soups of slivers and some of big overlapping shapes.</summary>
+    private static (Scene Scene, Item[] Items) RandomScene(uint seed)
+    {
+        var rng = new Rng(seed);
+        int count = 1 + rng.NextInt(seed % 5 == 0 ? 2000 : 300);
+        int mix = rng.NextInt(4); // 0-2: only that kind; 3: all kinds
+        float size = seed % 3 == 0 ? 0.05f : seed % 3 == 1 ? 0.3f : 1f;
+        var items = new List<Item>();
+        while (items.Count < count)
+        {
+            Item item = RandomItem(ref rng, mix < 3 ? mix : rng.NextInt(3), size);
+            try
+            {
+                item.Shape.Validate();
+            }
+            catch (ArgumentException)
+            {
+                continue; // a degenerate random triangle; the scene would refuse it
+            }
+            items.Add(item);
+            // Exact copies make coincident centroids, which the builder must still split.
+            if (seed % 7 == 0 && rng.NextInt(4) == 0 && items.Count < count) items.Add(item);
+        }
+        var scene = new Scene($"random {seed}");
+        foreach (Item item in items) scene.Add(item.Shape, Material.Diffuse(Vector3.One));
+        return (scene.Prepare(), items.ToArray());
+    }
+
+    private static Ray RandomRay(ref Rng rng)
+    {
+        Vector3 O = new(3 * rng.RandomFloat() - 1.5f, 3 * rng.RandomFloat() - 1.5f, 3 * rng.RandomFloat() - 1.5f);
+        Vector3 D;
+        int kind = rng.NextInt(10);
+        if (kind == 0)
+        {
+            D = Vector3.Zero;
+            D[rng.NextInt(3)] = rng.NextInt(2) == 0 ? 1 : -1; // axis-aligned: two zero components
+        }
+        else
+        {
+            float z = 1 - 2 * rng.RandomFloat(), phi = 2 * MathF.PI * rng.RandomFloat(), s = MathF.Sqrt(1 - z * z);
+            D = new Vector3(s * MathF.Cos(phi), s * MathF.Sin(phi), z);
+            if (kind == 1) D[rng.NextInt(3)] = 0; // one zero component
+            D = Vector3.Normalize(D);
+        }
+        float t = rng.NextInt(4) == 0 ? 0.1f + 2 * rng.RandomFloat() : Ray.NoLimit;
+        return new Ray(O, D, t);
+    }
+
+    /// <summary>The nearest hit by testing every primitive: its distance and every object at exactly that distance.</summary>
+    private static (float T, List<int> Objects) BruteForce(Item[] items, in Ray ray)
+    {
+        float best = ray.t;
+        var at = new List<int>();
+        for (int i = 0; i < items.Length; i++)
+        {
+            float t = items[i].Primitive.Intersect(ray.O, ray.D, ray.t, out _, out _);
+            if (t < best)
+            {
+                best = t;
+                at.Clear();
+            }
+            if (t == best && t < ray.t) at.Add(i);
+        }
+        return (best, at);
+    }
+
+    [Fact]
+    public void Nearest_hits_are_exactly_those_of_a_loop_over_all_primitives()
+    {
+        int hits = 0, rays = 0;
+        for (uint seed = 1; seed <= 150; seed++)
+        {
+            (Scene scene, Item[] items) = RandomScene(seed);
+            var rng = new Rng(seed * 7919u);
+            for (int r = 0; r < 200; r++, rays++)
+            {
+                Ray ray = RandomRay(ref rng);
+                (float t, List<int> objects) = BruteForce(items, ray);
+                Ray traced = ray;
+                scene.Intersect(ref traced);
+                string what = $"seed {seed}, ray {r} ({ray.O} -> {ray.D}, t {ray.t})";
+                if (objects.Count == 0)
+                {
+                    Assert.False(traced.Hit, $"{what}: the BVH hit object {traced.objIdx} at {traced.t}; brute force hits nothing");
+                    continue;
+                }
+                hits++;
+                Assert.True(traced.Hit, $"{what}: the BVH missed object {objects[0]} at {t}");
+                Assert.Equal(t, traced.t);
+                Assert.Contains(traced.objIdx, objects);
+            }
+        }
+        Assert.True(hits > rays / 4, $"only {hits} of {rays} rays hit anything");
+    }
+
+    [Fact]
+    public void Shadow_rays_are_occluded_exactly_when_a_loop_finds_a_hit_nearer_than_their_length()
+    {
+        int occluded = 0, rays = 0;
+        for (uint seed = 1; seed <= 150; seed++)
+        {
+            (Scene scene, Item[] items) = RandomScene(seed);
+            var rng = new Rng(seed * 104729u);
+            for (int r = 0; r < 200; r++, rays++)
+            {
+                Ray ray = RandomRay(ref rng);
+                (float t, List<int> objects) = BruteForce(items, ray);
+                string what = $"seed {seed}, ray {r} ({ray.O} -> {ray.D}, t {ray.t})";
+                Assert.True(scene.IsOccluded(ray) == objects.Count > 0, $"{what}: IsOccluded {scene.IsOccluded(ray)}, brute force {objects.Count > 0}");
+                if (objects.Count == 0) continue;
+                occluded++;
+                // The nearest hit itself is not nearer than its own distance; just beyond it, it is.
+                Ray upTo = new(ray.O, ray.D, t);
+                Assert.False(scene.IsOccluded(upTo), $"{what}: occluded before the nearest hit at {t}");
+                Ray beyond = new(ray.O, ray.D, MathF.BitIncrement(t));
+                Assert.True(scene.IsOccluded(beyond), $"{what}: not occluded just past the nearest hit at {t}");
+            }
+        }
+        Assert.True(occluded > rays / 4, $"only {occluded} of {rays} rays were occluded");
+    }
+
+    [Fact]
+    public void The_tree_keeps_every_primitive_once_and_each_node_bounds_its_primitives()
+    {
+        for (uint seed = 1; seed <= 40; seed++)
+        {
+            (_, Item[] items) = RandomScene(seed);
+            var bvh = new Bvh(items.Select(i => i.Primitive).ToArray());
+            Assert.Equal(Enumerable.Range(0, items.Length), bvh.Order.Order());
+            Assert.True(bvh.Depth < Bvh.StackSize - 1);
+            var seen = new int[items.Length];
+            Check(bvh, 0, seen);
+            Assert.All(seen, count => Assert.Equal(1, count));
+        }
+    }
+
+    private static void Check(Bvh bvh, int nodeIndex, int[] seen)
+    {
+        BvhNode node = bvh.Nodes[nodeIndex];
+        if (node.IsLeaf)
+        {
+            for (int i = node.LeftFirst; i < node.LeftFirst + node.Count; i++)
+            {
+                seen[bvh.Order[i]]++;
+                bvh.Primitives[i].Bounds(out Vector3 min, out Vector3 max);
+                Assert.True(Vector3.Min(min, node.Min) == node.Min && Vector3.Max(max, node.Max) == node.Max, $"node {nodeIndex} does not bound primitive {i}");
+            }
+            return;
+        }
+        foreach (int child in new[] { node.LeftFirst, node.LeftFirst + 1 })
+        {
+            BvhNode c = bvh.Nodes[child];
+            Assert.True(Vector3.Min(c.Min, node.Min) == node.Min && Vector3.Max(c.Max, node.Max) == node.Max, $"node {nodeIndex} does not bound child {child}");
+            Check(bvh, child, seen);
+        }
+    }
+}
