@@ -126,51 +126,51 @@ public sealed partial class SceneFileFuzzTests(ITestOutputHelper output) : IDisp
         switch (random.Next(7))
         {
             case 0:
-            {
-                byte[] bytes = Encoding.UTF8.GetBytes(text);
-                int flips = 1 + random.Next(4);
-                for (int k = 0; k < flips; k++) bytes[random.Next(bytes.Length)] = (byte)random.Next(256);
-                return ("byte flips", bytes);
-            }
+                {
+                    byte[] bytes = Encoding.UTF8.GetBytes(text);
+                    int flips = 1 + random.Next(4);
+                    for (int k = 0; k < flips; k++) bytes[random.Next(bytes.Length)] = (byte)random.Next(256);
+                    return ("byte flips", bytes);
+                }
             case 1:
-            {
-                var list = lines.ToList();
-                list.RemoveAt(random.Next(list.Count));
-                return ("deleted line", Encoding.UTF8.GetBytes(string.Join('\n', list)));
-            }
+                {
+                    var list = lines.ToList();
+                    list.RemoveAt(random.Next(list.Count));
+                    return ("deleted line", Encoding.UTF8.GetBytes(string.Join('\n', list)));
+                }
             case 2:
-            {
-                var list = lines.ToList();
-                int at = random.Next(list.Count);
-                list.Insert(at, list[at]);
-                return ("duplicated line", Encoding.UTF8.GetBytes(string.Join('\n', list)));
-            }
+                {
+                    var list = lines.ToList();
+                    int at = random.Next(list.Count);
+                    list.Insert(at, list[at]);
+                    return ("duplicated line", Encoding.UTF8.GetBytes(string.Join('\n', list)));
+                }
             case 3:
-            {
-                var list = lines.ToList();
-                int a = random.Next(list.Count), b = random.Next(list.Count);
-                (list[a], list[b]) = (list[b], list[a]);
-                return ("swapped lines", Encoding.UTF8.GetBytes(string.Join('\n', list)));
-            }
+                {
+                    var list = lines.ToList();
+                    int a = random.Next(list.Count), b = random.Next(list.Count);
+                    (list[a], list[b]) = (list[b], list[a]);
+                    return ("swapped lines", Encoding.UTF8.GetBytes(string.Join('\n', list)));
+                }
             case 4:
                 return ("truncated", Encoding.UTF8.GetBytes(text[..random.Next(text.Length)]));
             case 5:
-            {
-                var values = AttributeValuePattern().Matches(text);
-                if (values.Count < 2) return ("unchanged", Encoding.UTF8.GetBytes(text));
-                Match a = values[random.Next(values.Count)], b = values[random.Next(values.Count)];
-                if (a.Index > b.Index) (a, b) = (b, a);
-                if (a.Index == b.Index) return ("unchanged", Encoding.UTF8.GetBytes(text));
-                string swapped = text[..a.Index] + b.Value + text[(a.Index + a.Length)..b.Index] + a.Value + text[(b.Index + b.Length)..];
-                return ("swapped attribute values", Encoding.UTF8.GetBytes(swapped));
-            }
+                {
+                    var values = AttributeValuePattern().Matches(text);
+                    if (values.Count < 2) return ("unchanged", Encoding.UTF8.GetBytes(text));
+                    Match a = values[random.Next(values.Count)], b = values[random.Next(values.Count)];
+                    if (a.Index > b.Index) (a, b) = (b, a);
+                    if (a.Index == b.Index) return ("unchanged", Encoding.UTF8.GetBytes(text));
+                    string swapped = text[..a.Index] + b.Value + text[(a.Index + a.Length)..b.Index] + a.Value + text[(b.Index + b.Length)..];
+                    return ("swapped attribute values", Encoding.UTF8.GetBytes(swapped));
+                }
             default:
-            {
-                var numbers = NumberPattern().Matches(text);
-                Match n = numbers[random.Next(numbers.Count)];
-                string garbage = Garbage[random.Next(Garbage.Length)];
-                return ($"number {n.Value} -> '{garbage}'", Encoding.UTF8.GetBytes(text[..n.Index] + garbage + text[(n.Index + n.Length)..]));
-            }
+                {
+                    var numbers = NumberPattern().Matches(text);
+                    Match n = numbers[random.Next(numbers.Count)];
+                    string garbage = Garbage[random.Next(Garbage.Length)];
+                    return ($"number {n.Value} -> '{garbage}'", Encoding.UTF8.GetBytes(text[..n.Index] + garbage + text[(n.Index + n.Length)..]));
+                }
         }
     }
 }
