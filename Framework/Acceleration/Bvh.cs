@@ -34,6 +34,8 @@ internal sealed class Bvh
     /// <summary>For each leaf-ordered primitive, its index in the input.</summary>
     internal readonly int[] Order;
 
+    // Per-primitive build data, indexed by position in Order and permuted with it, so every pass of the
+    // build reads memory in order rather than through the index.
     private readonly Vector3[] centroids;
     private readonly Vector3[] boxMin, boxMax;
 
@@ -53,126 +55,186 @@ internal sealed class Bvh
         Nodes = new BvhNode[Math.Max(1, 2 * n - 1)];
         NodeCount = 1;
         Nodes[0] = new BvhNode { LeftFirst = 0, Count = n };
-        UpdateBounds(0);
-        if (n > 0) Subdivide(0, 0);
+        UpdateBounds(0, out Vector3 centroidMin, out Vector3 centroidMax);
+        if (n > 0) Subdivide(0, 0, centroidMin, centroidMax);
         Primitives = new Primitive[n];
         for (int i = 0; i < n; i++) Primitives[i] = primitives[Order[i]];
     }
 
     public int Depth { get; private set; }
 
-    private void UpdateBounds(int nodeIndex)
+    /// <summary>Sets a node's box from its primitives, and returns the box of their centroids (what the bins divide).</summary>
+    private void UpdateBounds(int nodeIndex, out Vector3 centroidMin, out Vector3 centroidMax)
     {
         ref BvhNode node = ref Nodes[nodeIndex];
         Vector3 min = new(float.PositiveInfinity), max = new(float.NegativeInfinity);
+        centroidMin = min;
+        centroidMax = max;
         for (int i = node.LeftFirst; i < node.LeftFirst + node.Count; i++)
         {
-            int p = Order[i];
-            min = Vector3.Min(min, boxMin[p]);
-            max = Vector3.Max(max, boxMax[p]);
+            min = Vector3.Min(min, boxMin[i]);
+            max = Vector3.Max(max, boxMax[i]);
+            centroidMin = Vector3.Min(centroidMin, centroids[i]);
+            centroidMax = Vector3.Max(centroidMax, centroids[i]);
         }
         node.Min = min;
         node.Max = max;
     }
 
-    private void Subdivide(int nodeIndex, int depth)
+    private void Subdivide(int nodeIndex, int depth, Vector3 centroidMin, Vector3 centroidMax)
     {
         Depth = Math.Max(Depth, depth);
         ref BvhNode node = ref Nodes[nodeIndex];
         if (node.Count <= 1 || depth >= StackSize - 2) return;
         float leafCost = IntersectionCost * node.Count;
-        (int axis, float splitPos, float cost) = FindBestSplit(in node);
-        if (axis < 0 || (cost >= leafCost && node.Count <= MaxLeafSize)) return;
+        Split split = FindBestSplit(in node, centroidMin, centroidMax);
+        if (split.Axis < 0 || (split.Cost >= leafCost && node.Count <= MaxLeafSize)) return;
 
+        // Partition by bin, with the same arithmetic as the binning, so the sides hold exactly the counted primitives.
+        int axis = split.Axis;
+        float cMin = Component(centroidMin, axis), scale = split.Scale;
+        Vector3 leftCMin = new(float.PositiveInfinity), leftCMax = new(float.NegativeInfinity);
+        Vector3 rightCMin = leftCMin, rightCMax = leftCMax;
         int first = node.LeftFirst, last = first + node.Count - 1, i = first;
         while (i <= last)
         {
-            if (Component(centroids[Order[i]], axis) < splitPos) i++;
+            Vector3 c = centroids[i];
+            if (Bin(Component(c, axis), cMin, scale) <= split.Bin)
+            {
+                leftCMin = Vector3.Min(leftCMin, c);
+                leftCMax = Vector3.Max(leftCMax, c);
+                i++;
+            }
             else
             {
-                (Order[i], Order[last]) = (Order[last], Order[i]);
+                rightCMin = Vector3.Min(rightCMin, c);
+                rightCMax = Vector3.Max(rightCMax, c);
+                Swap(i, last);
                 last--;
             }
         }
         int leftCount = i - first;
+        int left = NodeCount;
         if (leftCount == 0 || leftCount == node.Count)
         {
             if (node.Count <= MaxLeafSize) return;
-            leftCount = node.Count / 2; // Centroids coincide along every axis; split the list in half.
+            leftCount = node.Count / 2; // Cannot happen with consistent bins; split the list in half rather than loop.
+            NodeCount += 2;
+            Nodes[left] = new BvhNode { LeftFirst = first, Count = leftCount };
+            Nodes[left + 1] = new BvhNode { LeftFirst = first + leftCount, Count = node.Count - leftCount };
+            UpdateBounds(left, out leftCMin, out leftCMax);
+            UpdateBounds(left + 1, out rightCMin, out rightCMax);
         }
-        int left = NodeCount;
-        NodeCount += 2;
-        Nodes[left] = new BvhNode { LeftFirst = first, Count = leftCount };
-        Nodes[left + 1] = new BvhNode { LeftFirst = first + leftCount, Count = node.Count - leftCount };
+        else
+        {
+            NodeCount += 2;
+            Nodes[left] = new BvhNode { LeftFirst = first, Count = leftCount, Min = split.LeftMin, Max = split.LeftMax };
+            Nodes[left + 1] = new BvhNode { LeftFirst = first + leftCount, Count = node.Count - leftCount, Min = split.RightMin, Max = split.RightMax };
+        }
         node.LeftFirst = left;
         node.Count = 0;
-        UpdateBounds(left);
-        UpdateBounds(left + 1);
-        Subdivide(left, depth + 1);
-        Subdivide(left + 1, depth + 1);
+        Subdivide(left, depth + 1, leftCMin, leftCMax);
+        Subdivide(left + 1, depth + 1, rightCMin, rightCMax);
     }
 
-    private (int Axis, float Split, float Cost) FindBestSplit(in BvhNode node)
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private void Swap(int a, int b)
     {
-        int bestAxis = -1;
-        float bestSplit = 0, bestCost = float.PositiveInfinity;
-        Span<Vector3> binMin = stackalloc Vector3[Bins], binMax = stackalloc Vector3[Bins];
-        Span<int> binCount = stackalloc int[Bins];
-        Span<float> leftArea = stackalloc float[Bins - 1], rightArea = stackalloc float[Bins - 1];
-        Span<int> leftCount = stackalloc int[Bins - 1], rightCount = stackalloc int[Bins - 1];
+        (Order[a], Order[b]) = (Order[b], Order[a]);
+        (centroids[a], centroids[b]) = (centroids[b], centroids[a]);
+        (boxMin[a], boxMin[b]) = (boxMin[b], boxMin[a]);
+        (boxMax[a], boxMax[b]) = (boxMax[b], boxMax[a]);
+    }
+
+    /// <summary>The bin of a centroid coordinate: centroids from <paramref name="cMin"/> over the node's extent fall in 0 .. Bins - 1.</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static int Bin(float c, float cMin, float scale) => Math.Clamp((int)((c - cMin) * scale), 0, Bins - 1);
+
+    /// <summary>The best plane found: split after bin <see cref="Bin"/> of <see cref="Axis"/> (-1: none), its SAH cost, and the two sides' boxes.</summary>
+    private struct Split
+    {
+        public int Axis, Bin;
+        public float Cost, Scale;
+        public Vector3 LeftMin, LeftMax, RightMin, RightMax;
+    }
+
+    /// <summary>
+    /// Bins the node's centroids along all three axes in one pass, then sweeps each axis's bins from both ends to
+    /// price every split plane by the surface area heuristic: traversal cost plus each side's primitive count
+    /// times its area relative to the parent's.
+    /// </summary>
+    private Split FindBestSplit(in BvhNode node, Vector3 centroidMin, Vector3 centroidMax)
+    {
+        var best = new Split { Axis = -1, Cost = float.PositiveInfinity };
+        Span<Vector3> binMin = stackalloc Vector3[3 * Bins], binMax = stackalloc Vector3[3 * Bins];
+        Span<int> binCount = stackalloc int[3 * Bins];
+        Span<float> rightArea = stackalloc float[Bins - 1];
+        Span<int> rightCount = stackalloc int[Bins - 1];
+        binMin.Fill(new Vector3(float.PositiveInfinity));
+        binMax.Fill(new Vector3(float.NegativeInfinity));
+        binCount.Clear();
+        Vector3 extent = centroidMax - centroidMin;
+        Vector3 scale = new(Bins / extent.X, Bins / extent.Y, Bins / extent.Z);
+        for (int i = node.LeftFirst, end = node.LeftFirst + node.Count; i < end; i++)
+        {
+            Vector3 c = centroids[i], lo = boxMin[i], hi = boxMax[i];
+            for (int axis = 0; axis < 3; axis++)
+            {
+                int b = axis * Bins + Bin(Component(c, axis), Component(centroidMin, axis), Component(scale, axis));
+                binCount[b]++;
+                binMin[b] = Vector3.Min(binMin[b], lo);
+                binMax[b] = Vector3.Max(binMax[b], hi);
+            }
+        }
+        float parentArea = HalfArea(node.Min, node.Max);
         for (int axis = 0; axis < 3; axis++)
         {
-            float cMin = float.PositiveInfinity, cMax = float.NegativeInfinity;
-            for (int i = node.LeftFirst; i < node.LeftFirst + node.Count; i++)
+            float axisScale = Component(scale, axis);
+            if (!(Component(extent, axis) > 0) || !float.IsFinite(axisScale)) continue;
+            int o = axis * Bins;
+            Vector3 rMin = new(float.PositiveInfinity), rMax = new(float.NegativeInfinity);
+            int rSum = 0;
+            for (int b = Bins - 1; b > 0; b--)
             {
-                float c = Component(centroids[Order[i]], axis);
-                cMin = MathF.Min(cMin, c);
-                cMax = MathF.Max(cMax, c);
-            }
-            if (!(cMax > cMin)) continue;
-            binMin.Fill(new Vector3(float.PositiveInfinity));
-            binMax.Fill(new Vector3(float.NegativeInfinity));
-            binCount.Clear();
-            float scale = Bins / (cMax - cMin);
-            for (int i = node.LeftFirst; i < node.LeftFirst + node.Count; i++)
-            {
-                int p = Order[i];
-                int b = Math.Min(Bins - 1, (int)((Component(centroids[p], axis) - cMin) * scale));
-                binCount[b]++;
-                binMin[b] = Vector3.Min(binMin[b], boxMin[p]);
-                binMax[b] = Vector3.Max(binMax[b], boxMax[p]);
+                rSum += binCount[o + b];
+                rMin = Vector3.Min(rMin, binMin[o + b]);
+                rMax = Vector3.Max(rMax, binMax[o + b]);
+                rightCount[b - 1] = rSum;
+                rightArea[b - 1] = HalfArea(rMin, rMax);
             }
             Vector3 lMin = new(float.PositiveInfinity), lMax = new(float.NegativeInfinity);
-            Vector3 rMin = lMin, rMax = lMax;
-            int lSum = 0, rSum = 0;
+            int lSum = 0;
             for (int b = 0; b < Bins - 1; b++)
             {
-                lSum += binCount[b];
-                leftCount[b] = lSum;
-                lMin = Vector3.Min(lMin, binMin[b]);
-                lMax = Vector3.Max(lMax, binMax[b]);
-                leftArea[b] = HalfArea(lMin, lMax);
-                int rb = Bins - 1 - b;
-                rSum += binCount[rb];
-                rightCount[rb - 1] = rSum;
-                rMin = Vector3.Min(rMin, binMin[rb]);
-                rMax = Vector3.Max(rMax, binMax[rb]);
-                rightArea[rb - 1] = HalfArea(rMin, rMax);
-            }
-            float parentArea = HalfArea(node.Min, node.Max);
-            for (int b = 0; b < Bins - 1; b++)
-            {
-                if (leftCount[b] == 0 || rightCount[b] == 0) continue;
-                float cost = TraversalCost + IntersectionCost * (leftCount[b] * leftArea[b] + rightCount[b] * rightArea[b]) / parentArea;
-                if (cost < bestCost)
+                lSum += binCount[o + b];
+                lMin = Vector3.Min(lMin, binMin[o + b]);
+                lMax = Vector3.Max(lMax, binMax[o + b]);
+                if (lSum == 0 || rightCount[b] == 0) continue;
+                float cost = TraversalCost + IntersectionCost * (lSum * HalfArea(lMin, lMax) + rightCount[b] * rightArea[b]) / parentArea;
+                if (cost < best.Cost)
                 {
-                    bestCost = cost;
-                    bestAxis = axis;
-                    bestSplit = cMin + (b + 1) / scale;
+                    best.Cost = cost;
+                    best.Axis = axis;
+                    best.Bin = b;
+                    best.Scale = axisScale;
+                    best.LeftMin = lMin;
+                    best.LeftMax = lMax;
                 }
             }
         }
-        return (bestAxis, bestSplit, bestCost);
+        if (best.Axis >= 0)
+        {
+            int o = best.Axis * Bins;
+            Vector3 rMin = new(float.PositiveInfinity), rMax = new(float.NegativeInfinity);
+            for (int b = best.Bin + 1; b < Bins; b++)
+            {
+                rMin = Vector3.Min(rMin, binMin[o + b]);
+                rMax = Vector3.Max(rMax, binMax[o + b]);
+            }
+            best.RightMin = rMin;
+            best.RightMax = rMax;
+        }
+        return best;
     }
 
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
