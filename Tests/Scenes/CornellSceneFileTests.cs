@@ -28,10 +28,16 @@ public sealed class CornellSceneFileTests(ITestOutputHelper output)
         string figures = $"{scores} block differences: mean z^2 {meanZ2:F3} (bound {bound:F3}), max |z| {maxZ:F2} (bound 6)";
         output.WriteLine(figures);
         Assert.True(maxZ < 6 && meanZ2 < bound, figures);
+        (double brighterZ2, double brighterMaxZ, _) = BlockDifference(a, b, 8, scaleB: 1.05);
+        output.WriteLine($"against the cornell render x 1.05: mean z^2 {brighterZ2:F3}, max |z| {brighterMaxZ:F2}");
+        Assert.True(brighterMaxZ >= 6, $"64 spp cannot tell a 5% difference: max |z| {brighterMaxZ:F2}");
     }
 
-    /// <summary>z-scores of the 8x8 block means' differences, per channel, with the variance of both; blocks with no variance must match exactly.</summary>
-    internal static (double MeanZ2, double MaxZ, int Scores) BlockDifference(Accumulator a, Accumulator b, int block)
+    /// <summary>
+    /// z-scores of the 8x8 block means' differences, per channel, with the variance of both (<paramref name="b"/>'s
+    /// mean times <paramref name="scaleB"/>); blocks with no variance must match exactly.
+    /// </summary>
+    internal static (double MeanZ2, double MaxZ, int Scores) BlockDifference(Accumulator a, Accumulator b, int block, double scaleB = 1)
     {
         double sumZ2 = 0, maxZ = 0;
         int scores = 0;
@@ -45,12 +51,12 @@ public sealed class CornellSceneFileTests(ITestOutputHelper output)
                     for (int y = by; y < by + block; y++)
                         for (int x = bx; x < bx + block; x++)
                         {
-                            d += a.Average(x, y)[c] - b.Average(x, y)[c];
-                            v += a.VarianceOfMean(x, y)[c] + b.VarianceOfMean(x, y)[c];
+                            d += a.Average(x, y)[c] - scaleB * b.Average(x, y)[c];
+                            v += a.VarianceOfMean(x, y)[c] + scaleB * scaleB * b.VarianceOfMean(x, y)[c];
                         }
                     if (v == 0)
                     {
-                        Assert.True(Math.Abs(d) < 1e-4, $"noise-free block ({bx / block}, {by / block}) differs by {d}");
+                        if (scaleB == 1) Assert.True(Math.Abs(d) < 1e-4, $"noise-free block ({bx / block}, {by / block}) differs by {d}");
                         continue;
                     }
                     double z = d / Math.Sqrt(v);

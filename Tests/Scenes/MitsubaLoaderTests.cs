@@ -120,6 +120,8 @@ public sealed class MitsubaLoaderTests : IDisposable
         Assert.Equal(1.2f, m[3].ior, 1e-6f);
         Assert.Equal(1.333f, m[4].ior, 1e-6f);
         Assert.Equal(new Vector3(0.25f), m[5].albedo);
+        Assert.Equal(new Vector3(0.75f), Only(Load("""<shape type="sphere"><bsdf type="diffuse"><spectrum name="reflectance" value="0.75"/></bsdf></shape>""")).Material.albedo);
+        Assert.Equal(new Vector3(1, 2, 3), Assert.IsType<Sphere>(Only(Load("""<shape type="sphere"><vector name="center" value="1, 2, 3"/></shape>""")).Shape).Center);
         Fails("""<shape type="sphere"><bsdf type="conductor"><string name="material" value="Au"/></bsdf></shape>""", 2, "conductor material \"Au\"");
         Fails("""<shape type="sphere"><bsdf type="plastic"/></shape>""", 2, "<bsdf type=\"plastic\"> is not supported");
         Fails("""<shape type="sphere"><bsdf type="diffuse"><rgb name="reflectance" value="-1, 0, 0"/></bsdf></shape>""", 2, "albedo");

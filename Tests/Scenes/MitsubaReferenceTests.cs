@@ -55,7 +55,7 @@ public sealed class MitsubaReferenceTests(ITestOutputHelper output)
         Accumulator render = SceneFiles.Render(scene, scene.DefaultKernel!, 256);
         CameraView view = scene.Camera.ForImage(render.Width, render.Height);
         int sphere = 0, sky = 0;
-        double sumError = 0, sumVariance = 0, worstZ = 0;
+        double sumError = 0, sumVariance = 0, worstZ = 0, sumMean = 0;
         for (int y = 0; y < render.Height; y++)
         {
             for (int x = 0; x < render.Width; x++)
@@ -83,6 +83,7 @@ public sealed class MitsubaReferenceTests(ITestOutputHelper output)
                         double error = mean[c] - 0.5, v = variance[c];
                         worstZ = Math.Max(worstZ, Math.Abs(error) / Math.Sqrt(v));
                         sumError += error;
+                        sumMean += mean[c];
                         sumVariance += v;
                     }
                 }
@@ -94,6 +95,8 @@ public sealed class MitsubaReferenceTests(ITestOutputHelper output)
         output.WriteLine(figures);
         Assert.True(sphere > 1000 && sky > 1000, figures);
         Assert.True(worstZ < 5.5 && Math.Abs(pooledZ) < 4, figures);
+        double offBy5Percent = (sumMean - 3 * sphere * 0.525) / Math.Sqrt(sumVariance);
+        Assert.True(Math.Abs(offBy5Percent) > 4, $"256 spp cannot tell 0.5 from 0.525: z {offBy5Percent:F2}");
     }
 
     private void Check(string what, Accumulator render, Image reference)
