@@ -424,6 +424,10 @@ public static class MitsubaLoader
             bool faceNormals = plugin.Boolean("face_normals", false);
             plugin.Boolean("flip_tex_coords", true); // Texture coordinates are not used, so their orientation does not matter.
             Matrix4x4 toWorld = plugin.Transform("to_world");
+            float determinant = toWorld.GetDeterminant();
+            // Normals move by the inverse transpose, which a flattening transform does not have.
+            if (!(MathF.Abs(determinant) > 0) || !float.IsFinite(determinant))
+                throw context.Error(plugin.Element, "an obj's to_world must be invertible (it flattens the mesh)");
             string file;
             try
             {

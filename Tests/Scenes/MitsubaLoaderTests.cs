@@ -288,6 +288,7 @@ public sealed class MitsubaLoaderTests : IDisposable
         Assert.Equal(new Vector3(1, 0, 2), mesh.Positions[1]);
         Fails("""<shape type="obj"><string name="filename" value="nothing.obj"/></shape>""", 2, "OBJ file \"nothing.obj\" not found");
         Fails("""<shape type="obj"/>""", 2, "needs <string name=\"filename\">");
+        Fails("""<shape type="obj"><string name="filename" value="tri.obj"/><transform name="to_world"><scale z="0"/></transform></shape>""", 2, "must be invertible");
         folder.Write("bad.obj", "v 0 0 0\nv 1 0 0\nf 1 2 7\n");
         var e = Assert.Throws<SceneLoadException>(() => Load("""<shape type="obj"><string name="filename" value="bad.obj"/></shape>"""));
         Assert.EndsWith("bad.obj", e.File);
