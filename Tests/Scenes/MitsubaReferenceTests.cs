@@ -16,8 +16,8 @@ namespace PathTracing.Tests.Scenes;
 public sealed class MitsubaReferenceTests(ITestOutputHelper output)
 {
     [Theory]
-    [InlineData("method2", 64)]
-    [InlineData("method1", 128)]
+    [InlineData("method2", 128)]
+    [InlineData("method1", 256)]
     public void Cbox_boxes_direct_light_matches_Mitsubas_direct_integrator(string kernel, int spp)
     {
         Scene scene = SceneFiles.Load("cbox-boxes.xml");
@@ -29,14 +29,14 @@ public sealed class MitsubaReferenceTests(ITestOutputHelper output)
     {
         Scene scene = SceneFiles.Load("cbox-boxes.xml");
         Assert.Equal("pathtracer", scene.DefaultKernel);
-        Check("cbox-boxes pathtracer 64 spp", SceneFiles.Render(scene, scene.DefaultKernel!, 64), SceneFiles.Reference("cbox-boxes.path.pfm"));
+        Check("cbox-boxes pathtracer 128 spp", SceneFiles.Render(scene, scene.DefaultKernel!, 128), SceneFiles.Reference("cbox-boxes.path.pfm"));
     }
 
     [Fact]
     public void Icosphere_mirror_path_traced_matches_Mitsuba()
     {
         Scene scene = SceneFiles.Load("icosphere-mirror.xml");
-        Check("icosphere-mirror pathtracer 64 spp", SceneFiles.Render(scene, "pathtracer", 64), SceneFiles.Reference("icosphere-mirror.path.pfm"));
+        Check("icosphere-mirror pathtracer 128 spp", SceneFiles.Render(scene, "pathtracer", 128), SceneFiles.Reference("icosphere-mirror.path.pfm"));
     }
 
     /// <summary>
