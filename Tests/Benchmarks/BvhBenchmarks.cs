@@ -10,7 +10,8 @@ namespace PathTracing.Benchmarks;
 /// tracer's diffuse bounces make them (target: five million rays per second per core). Single-threaded, so
 /// the figures are per core: triangles per second = 128,000 / (time of <see cref="Build"/>), rays per second =
 /// 1e9 / (ns per operation of <see cref="DiffuseBounces"/>).
-/// Run: <c>dotnet run -c Release --project Tests/Benchmarks -- --filter '*BvhBenchmarks*'</c>.
+/// Run: <c>dotnet run -c Release --project Tests/Benchmarks -- --filter '*BvhBenchmarks*' --inProcess</c> (in process: the
+/// default toolchain looks for a project named like the assembly, PathTracing.Benchmarks, and does not find Benchmarks.csproj).
 /// </summary>
 [MemoryDiagnoser]
 public class BvhBenchmarks
