@@ -54,7 +54,7 @@ internal static class RenderCommand
     public static int Execute(CliContext context, RenderRequest request)
     {
         if (request.Out is not null) OutputFile.FormatOf(request.Out);
-        Scene scene = SceneSetup.LoadScene(request.Scene);
+        Scene scene = SceneSetup.LoadScene(request.Scene, context.Error);
         string kernelName = SceneSetup.KernelName(scene, request.Kernel);
         string path = request.Out ?? $"{SceneSetup.SceneLabel(request.Scene)}-{kernelName}.png";
         OutputFile.CheckFolder(path);

@@ -14,8 +14,11 @@ internal static class SceneSetup
     /// <summary>Adds the students' kernels to the registry; called before any kernel is looked up.</summary>
     public static void RegisterKernels() => KernelRegistry.AddAssembly(typeof(AssignmentsAssembly).Assembly);
 
-    /// <summary>The scene of that name or file; a scene error (exit 3) prints as "file:line: problem".</summary>
-    public static Scene LoadScene(string nameOrPath)
+    /// <summary>
+    /// The scene of that name or file; a scene error (exit 3) prints as "file:line: problem". The loader's
+    /// warnings (harmless attributes it ignores) go to <paramref name="warnings"/>, one line each.
+    /// </summary>
+    public static Scene LoadScene(string nameOrPath, TextWriter warnings)
     {
         Scene scene;
         try
@@ -28,6 +31,7 @@ internal static class SceneSetup
         }
         try
         {
+            foreach (string warning in scene.Warnings) warnings.WriteLine($"warning: {warning}");
             // Building the BVH and the light list is where a scene that loaded can still be wrong (an infinite light).
             return scene.Prepare();
         }

@@ -45,7 +45,7 @@ internal static class WindowCommand
 
     public static int Execute(CliContext context, string sceneName, string? kernel, ImageSize? requestedSize, uint seed)
     {
-        Scene scene = SceneSetup.LoadScene(sceneName);
+        Scene scene = SceneSetup.LoadScene(sceneName, context.Error);
         string kernelName = SceneSetup.KernelName(scene, kernel);
         ImageSize size = requestedSize ?? new ImageSize(scene.DefaultWidth, scene.DefaultHeight);
         string fallbackFile = $"{SceneSetup.SceneLabel(sceneName)}-{kernelName}.png";
