@@ -118,6 +118,22 @@ public sealed class Accumulator
         return total / SamplesPerPixel / (Width * Height);
     }
 
+    /// <summary>
+    /// The energy of columns [<paramref name="firstColumn"/>, <paramref name="endColumn"/>) alone: the
+    /// window's split screen renders each half into its own accumulator and compares the halves.
+    /// </summary>
+    public double MeanRadiance(int firstColumn, int endColumn)
+    {
+        firstColumn = Math.Clamp(firstColumn, 0, Width);
+        endColumn = Math.Clamp(endColumn, firstColumn, Width);
+        if (SamplesPerPixel == 0 || endColumn == firstColumn) return 0;
+        double total = 0;
+        for (int y = 0; y < Height; y++)
+            for (int i = 3 * (y * Width + firstColumn); i < 3 * (y * Width + endColumn); i += 3)
+                total += 0.2126 * sum[i] + 0.7152 * sum[i + 1] + 0.0722 * sum[i + 2];
+        return total / SamplesPerPixel / (Height * (endColumn - firstColumn));
+    }
+
     private Image Map(Func<int, int, Vector3> value)
     {
         var image = new Image(Width, Height);
