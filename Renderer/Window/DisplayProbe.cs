@@ -27,17 +27,28 @@ public static class DisplayProbe
         }
         try
         {
-            // XInitThreads must be the process's first Xlib call; OpenTK's X11 back end makes it too.
-            XInitThreads();
-            IntPtr connection = XOpenDisplay(IntPtr.Zero);
-            if (connection == IntPtr.Zero)
+            lock (Gate)
             {
-                why = $"cannot open X display '{display}'";
-                return false;
+                if (connection != IntPtr.Zero)
+                {
+                    why = $"X display '{display}'";
+                    return true;
+                }
+                // XInitThreads must be the process's first Xlib call; OpenTK's X11 back end makes it too.
+                XInitThreads();
+                for (int attempt = 0; attempt < 5 && connection == IntPtr.Zero; attempt++)
+                {
+                    if (attempt > 0) Thread.Sleep(20);
+                    connection = XOpenDisplay(IntPtr.Zero);
+                }
+                if (connection == IntPtr.Zero)
+                {
+                    why = $"cannot open X display '{display}'";
+                    return false;
+                }
+                why = $"X display '{display}'";
+                return true;
             }
-            XCloseDisplay(connection);
-            why = $"X display '{display}'";
-            return true;
         }
         catch (Exception e) when (e is DllNotFoundException or EntryPointNotFoundException)
         {
@@ -46,13 +57,19 @@ public static class DisplayProbe
         }
     }
 
+    private static readonly object Gate = new();
+
+    /// <summary>
+    /// The probe's connection stays open for the life of the process. Xlib opening a display right after
+    /// the process closed its last one fails now and then (measured under Xvfb: 25 of 200 open-close
+    /// cycles; none while another connection is open), and SDL opens its own right after this probe.
+    /// </summary>
+    private static IntPtr connection;
+
     [DllImport("libX11.so.6")]
     private static extern int XInitThreads();
 
     /// <summary>A null name means "the display DISPLAY names".</summary>
     [DllImport("libX11.so.6")]
     private static extern IntPtr XOpenDisplay(IntPtr name);
-
-    [DllImport("libX11.so.6")]
-    private static extern int XCloseDisplay(IntPtr display);
 }

@@ -166,7 +166,10 @@ public sealed class LiveSession : IDisposable
                 case Key.Right: Turn(TurnDegrees, 0); break;
                 case Key.Up: Turn(0, TurnDegrees); break;
                 case Key.Down: Turn(0, -TurnDegrees); break;
-                case Key.Space: paused = !paused; break;
+                case Key.Space:
+                    paused = !paused;
+                    displayGeneration++; // the readouts say PAUSED
+                    break;
                 case Key.R: Restart(); break;
                 case Key.Plus or Key.KeypadPlus:
                     exposure = Math.Min(exposure * ExposureStep, 1 << 16);
