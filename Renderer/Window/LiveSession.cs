@@ -446,7 +446,9 @@ public sealed class LiveSession : IDisposable
         bool isPaused, int spp)
     {
         int w = left.Width, h = left.Height, middle = isSplit ? w / 2 : w;
-        for (int y = 0; y < h; y++)
+        // Rows in parallel: at 640x360 tone mapping on one core would add several milliseconds to every frame.
+        Parallel.For(0, h, y =>
+        {
             for (int x = 0; x < w; x++)
             {
                 Accumulator source = x < middle ? left : right;
@@ -469,6 +471,7 @@ public sealed class LiveSession : IDisposable
                 }
                 workerFrame[i + 3] = 255;
             }
+        });
         string kernel = isSplit ? $"{Kernels[leftIndex].Name} | {Kernels[rightIndex].Name}" : Kernels[single].Name;
         double energy = isSplit ? left.MeanRadiance(0, middle) : left.MeanRadiance();
         double? rightEnergy = isSplit ? right.MeanRadiance(middle, w) : null;
