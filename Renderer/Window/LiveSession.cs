@@ -465,9 +465,9 @@ public sealed class LiveSession : IDisposable
                 else
                 {
                     Vector3 average = source.Average(x, y);
-                    workerFrame[i] = ToneMapper.ToByte(average.X, shownExposure);
-                    workerFrame[i + 1] = ToneMapper.ToByte(average.Y, shownExposure);
-                    workerFrame[i + 2] = ToneMapper.ToByte(average.Z, shownExposure);
+                    workerFrame[i] = DisplayEncoder.ToByte(average.X, shownExposure);
+                    workerFrame[i + 1] = DisplayEncoder.ToByte(average.Y, shownExposure);
+                    workerFrame[i + 2] = DisplayEncoder.ToByte(average.Z, shownExposure);
                 }
                 workerFrame[i + 3] = 255;
             }
