@@ -3,29 +3,36 @@ using PathTracing.Imaging;
 namespace PathTracing.Rendering.Window;
 
 /// <summary>
-/// <see cref="ToneMapper.ToByte"/> without a <c>MathF.Pow</c> per channel: the 255 radiance values at
-/// which the 8-bit output steps up are found once, and each pixel's byte is a binary search among them.
-/// The bytes are exactly ToneMapper's (the tests compare them); at 640x360 this takes tone mapping from
-/// about 10 ms of CPU per frame to a few, which matters when a frame of Method 2 takes 30.
+/// <see cref="ToneMapper.ToByte"/> without a <c>MathF.Pow</c> per channel. A table indexed by the
+/// float's top bits gives the byte at the start of that small interval of radiance; one comparison
+/// with the next step up finishes it (an interval is under 0.1% wide, far narrower than a step of the
+/// 8-bit sRGB output, so it holds at most one step). The bytes are exactly ToneMapper's (the tests
+/// compare them); at 640x360 tone mapping then costs a few milliseconds of CPU per frame instead of about ten.
 /// </summary>
 internal static class DisplayEncoder
 {
+    private const int Shift = 13;
     /// <summary>Steps[k - 1]: the smallest float v with ToneMapper.ToByte(v, 1) of at least k.</summary>
     private static readonly float[] Steps = FindSteps();
+    /// <summary>Start[i]: the byte of the float whose bits are i &lt;&lt; Shift, for every i below 1f's.</summary>
+    private static readonly byte[] Start = StartBytes();
 
     /// <summary>Equals <c>ToneMapper.ToByte(linear, exposure)</c>.</summary>
     public static byte ToByte(float linear, float exposure)
     {
         float v = linear * exposure;
-        if (!(v >= Steps[0])) return 0; // also NaN, as ToneMapper maps it to black
-        int low = 1, high = 255;
-        while (low < high)
-        {
-            int middle = (low + high + 1) >> 1;
-            if (v >= Steps[middle - 1]) low = middle;
-            else high = middle - 1;
-        }
-        return (byte)low;
+        if (!(v > 0)) return 0; // also NaN, as ToneMapper maps it to black
+        if (v >= 1) return 255;
+        int b = Start[BitConverter.SingleToInt32Bits(v) >> Shift];
+        if (b < 255 && v >= Steps[b]) b++;
+        return (byte)b;
+    }
+
+    private static byte[] StartBytes()
+    {
+        var start = new byte[BitConverter.SingleToInt32Bits(1f) >> Shift];
+        for (int i = 0; i < start.Length; i++) start[i] = ToneMapper.ToByte(BitConverter.Int32BitsToSingle(i << Shift), 1);
+        return start;
     }
 
     private static float[] FindSteps()
