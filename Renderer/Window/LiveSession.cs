@@ -316,7 +316,8 @@ public sealed class LiveSession : IDisposable
     }
 
     /// <summary>The title bar: always the readouts (without a window manager's title bar, the overlay shows them).</summary>
-    public string Title() => "PathTracer live: " + Stats;
+    public string Title() =>
+        "PathTracer live: " + Stats + (ShowInfo ? "  |  " + (Probe(pointerX, pointerY) ?? "move the mouse over the image") : "");
 
     private IEnumerable<string> OverlayLines()
     {

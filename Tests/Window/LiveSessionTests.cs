@@ -280,8 +280,11 @@ public sealed class LiveSessionTests : IDisposable
         Assert.Contains("t ", probe);
         Assert.Null(session.Probe(-1, 0));
         Assert.Null(session.Probe(W, 0));
+        Assert.DoesNotContain("objIdx", session.Title());
         session.HandleKey(Key.I);
         Assert.True(session.ShowInfo);
+        session.SetPointer(W / 2, H - 1);
+        Assert.EndsWith(probe, session.Title());
     }
 
     [Fact]
