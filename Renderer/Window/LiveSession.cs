@@ -351,7 +351,9 @@ public sealed class LiveSession : IDisposable
         if (current.Length > 0) lines.Add(current);
         for (int i = 0; i < lines.Count; i++)
             BitmapFont.DrawLine(frame.Rgba, frame.Width, frame.Height, margin, margin + i * lineHeight, lines[i], scale);
-        if (Split)
+        // The labels follow the frame on screen, which may still be the one from before F was pressed.
+        FrameStats shown = Stats;
+        if (shown.RightEnergy is not null && shown.Kernel.Split(" | ") is [string leftLabel, string rightLabel])
         {
             int middle = frame.Width / 2;
             for (int y = 0; y < frame.Height; y++)
@@ -359,7 +361,6 @@ public sealed class LiveSession : IDisposable
                 int p = 4 * (y * frame.Width + middle);
                 frame.Rgba[p] = frame.Rgba[p + 1] = frame.Rgba[p + 2] = 255;
             }
-            string leftLabel = LeftKernelName, rightLabel = RightKernelName;
             int bottom = frame.Height - margin - BitmapFont.GlyphHeight * scale;
             BitmapFont.DrawLine(frame.Rgba, frame.Width, frame.Height, margin, bottom, leftLabel, scale);
             BitmapFont.DrawLine(frame.Rgba, frame.Width, frame.Height,

@@ -219,6 +219,10 @@ public sealed class LiveSessionTests : IDisposable
                 Assert.Equal(x < W / 2 ? method1[x, y] : Vector3.Zero, session.LeftAccumulator.Average(x, y));
                 Assert.Equal(x < W / 2 ? Vector3.Zero : method2[x, y], session.RightAccumulator.Average(x, y));
             }
+        var overlaid = new DisplayFrame();
+        session.Compose(overlaid);
+        int divider = 4 * (H / 2 * W + W / 2);
+        Assert.Equal([255, 255, 255], overlaid.Rgba[divider..(divider + 3)]);
         byte[] shown = Shown(session);
         for (int y = 0; y < H; y++)
             for (int x = 0; x < W; x++)
