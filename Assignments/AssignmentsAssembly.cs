@@ -1,0 +1,1 @@
+namespace PathTracing.Assignments; public static class AssignmentsAssembly { }

@@ -1,0 +1,196 @@
+using System.Numerics;
+
+namespace PathTracing.Assignments.Grading;
+
+/// <summary>
+/// The small purpose-made scenes the graders render, each chosen because what a correct kernel converges
+/// to in it is known exactly: a furnace (the answer is the albedo), a floor under rectangular lights (an
+/// integral computed by quadrature), a mirror facing a light (the tint times the light), a glass slab in
+/// front of a light (the Fresnel transmission of two interfaces), a white box under a white sky (1).
+/// </summary>
+public static class GradingScenes
+{
+    /// <summary>A coloured albedo, so that a kernel ignoring it, or mixing channels, shows.</summary>
+    public static readonly Vector3 FurnaceAlbedo = new(0.8f, 0.5f, 0.2f);
+
+    /// <summary>
+    /// A diffuse sphere of albedo <see cref="FurnaceAlbedo"/> under a uniform sky of radiance 1: a convex
+    /// object sees only the sky, so direct light and full path tracing both converge to exactly the albedo
+    /// on the sphere and to 1 beside it.
+    /// </summary>
+    public static Scene TintedFurnace()
+    {
+        var scene = new Scene("tinted furnace")
+        {
+            Camera = new Camera(new Vector3(0, 0, 5), Vector3.Zero, Vector3.UnitY, 30),
+            environment = Vector3.One,
+        };
+        scene.Add(new Sphere(Vector3.Zero, 1), new Material { albedo = FurnaceAlbedo, twoSided = false, Name = "tinted" }, "sphere");
+        return scene;
+    }
+
+    public static readonly Vector3 FloorAlbedo = new(0.7f, 0.6f, 0.5f);
+
+    /// <summary>A scene of a diffuse floor and rectangular lights, with the lights listed for <see cref="DirectLightIntegral"/>.</summary>
+    public sealed record LitScene(Scene Scene, IReadOnlyList<QuadLight> Lights);
+
+    /// <summary>One 1 x 1 light facing down at height 1.5 over the origin.</summary>
+    public static QuadLight OverheadLight => new(new Vector3(-0.5f, 1.5f, -0.5f), Vector3.UnitX, Vector3.UnitZ, new Vector3(10, 8, 6));
+
+    /// <summary>A 1 x 1 light and a smaller, bluer, lower 0.6 x 0.6 light: slide 22's lightCount is 2.</summary>
+    public static QuadLight[] TwoLights =>
+    [
+        new(new Vector3(-1.5f, 1.5f, -0.5f), Vector3.UnitX, Vector3.UnitZ, new Vector3(10, 8, 6)),
+        new(new Vector3(0.9f, 1.2f, -0.8f), 0.6f * Vector3.UnitX, 0.6f * Vector3.UnitZ, new Vector3(4, 6, 12)),
+    ];
+
+    /// <summary>A 1 x 1 light standing on the floor's left, facing +x: cos(theta_i) and cos(theta_o) differ everywhere.</summary>
+    public static QuadLight WallLight => new(new Vector3(-1.5f, 0.3f, -0.5f), Vector3.UnitY, Vector3.UnitZ, new Vector3(9, 9, 9));
+
+    /// <summary>A 12 x 12 diffuse floor at y = 0 under <paramref name="lights"/>, seen from above; the sky is black.</summary>
+    /// <param name="occluder">Adds a small box between the overhead light and the floor, to cast a shadow.</param>
+    public static LitScene Floor(IReadOnlyList<QuadLight> lights, bool occluder = false)
+    {
+        var scene = new Scene("lit floor")
+        {
+            Camera = new Camera(new Vector3(0, 3, 3.5f), new Vector3(0, 0, -0.2f), Vector3.UnitY, 60),
+        };
+        scene.Add(new Rectangle(new Vector3(-6, 0, 6), new Vector3(12, 0, 0), new Vector3(0, 0, -12)), Material.Diffuse(FloorAlbedo, "floor"), "floor");
+        for (int i = 0; i < lights.Count; i++) scene.Add(lights[i].Shape, Material.Light(lights[i].Emittance), $"light {i}");
+        if (occluder)
+            scene.Add(Box.FromCorners(new Vector3(-0.3f, 0.7f, -0.3f), new Vector3(0.3f, 0.8f, 0.3f)), Material.Diffuse(new Vector3(0.5f), "occluder"), "occluder");
+        return new LitScene(scene, lights);
+    }
+
+    /// <summary>An open box (floor and four walls) and a sphere, every surface white (albedo 1), under a white sky.</summary>
+    /// <remarks>
+    /// The white furnace of slide 36's particle view: no surface absorbs, so every path ends in the sky and
+    /// every pixel converges to exactly 1, however many bounces the box's corners take.
+    /// </remarks>
+    public static Scene WhiteOpenBox()
+    {
+        var scene = new Scene("white open box")
+        {
+            Camera = new Camera(new Vector3(0, 2.6f, 2.6f), new Vector3(0, 0.3f, 0), Vector3.UnitY, 45),
+            environment = Vector3.One,
+        };
+        Material white = Material.Diffuse(Vector3.One, "white");
+        scene.Add(new Rectangle(new Vector3(-1, 0, 1), new Vector3(2, 0, 0), new Vector3(0, 0, -2)), white, "floor");
+        scene.Add(new Rectangle(new Vector3(-1, 0, -1), new Vector3(2, 0, 0), new Vector3(0, 1, 0)), white, "back wall");
+        scene.Add(new Rectangle(new Vector3(-1, 0, 1), new Vector3(2, 0, 0), new Vector3(0, 1, 0)), white, "front wall");
+        scene.Add(new Rectangle(new Vector3(-1, 0, -1), new Vector3(0, 0, 2), new Vector3(0, 1, 0)), white, "left wall");
+        scene.Add(new Rectangle(new Vector3(1, 0, -1), new Vector3(0, 0, 2), new Vector3(0, 1, 0)), white, "right wall");
+        scene.Add(new Sphere(new Vector3(0.3f, 0.35f, -0.2f), 0.35f), white, "sphere");
+        return scene;
+    }
+
+    /// <summary>The tint of the graders' mirrors: a mirror that keeps more red than blue (slide 37's red mirror).</summary>
+    public static readonly Vector3 MirrorTint = new(0.9f, 0.6f, 0.3f);
+
+    /// <summary>
+    /// A 2 x 2 tinted mirror at the origin, turned 45 degrees so that it sends the camera's rays to a large
+    /// light at x = 3: every mirror pixel converges to exactly tint * light.
+    /// </summary>
+    public static LitScene MirrorFacingLight()
+    {
+        var scene = new Scene("mirror facing a light")
+        {
+            Camera = new Camera(new Vector3(0, 0, 5), Vector3.Zero, Vector3.UnitY, 20),
+        };
+        Vector3 u = 2 * Vector3.Normalize(new Vector3(1, 0, -1)), v = new(0, 2, 0);
+        scene.Add(new Rectangle(-(u + v) / 2, u, v), Material.Mirror(MirrorTint), "mirror");
+        var light = new QuadLight(new Vector3(3, -6, -6), new Vector3(0, 0, 12), new Vector3(0, 12, 0), new Vector3(5, 5, 5));
+        scene.Add(light.Shape, Material.Light(light.Emittance), "light");
+        return new LitScene(scene, [light]);
+    }
+
+    /// <summary>A tinted mirror sphere under a white sky: it reflects only sky, so it converges to the tint.</summary>
+    public static Scene MirrorSphereUnderSky()
+    {
+        var scene = new Scene("mirror sphere under the sky")
+        {
+            Camera = new Camera(new Vector3(0, 0, 5), Vector3.Zero, Vector3.UnitY, 30),
+            environment = Vector3.One,
+        };
+        scene.Add(new Sphere(Vector3.Zero, 1), Material.Mirror(MirrorTint), "mirror sphere");
+        return scene;
+    }
+
+    /// <summary>The probability that the half mirror reflects as a mirror (slide 37: "only half reflective").</summary>
+    public const float HalfMirrorReflectivity = 0.5f;
+    public static readonly Vector3 HalfMirrorAlbedo = new(0.8f, 0.7f, 0.6f);
+
+    /// <summary>
+    /// A half-reflective floor under a 2 x 2 light that the camera sees in its mirror image: half of each
+    /// pixel's value is the mirrored light (tinted), half the diffuse direct light, both known exactly.
+    /// </summary>
+    public static LitScene HalfMirrorFloor()
+    {
+        var scene = new Scene("half mirror floor")
+        {
+            Camera = new Camera(new Vector3(0, 1, 2), Vector3.Zero, Vector3.UnitY, 40),
+        };
+        scene.Add(new Rectangle(new Vector3(-6, 0, 6), new Vector3(12, 0, 0), new Vector3(0, 0, -12)),
+            Material.PartialMirror(HalfMirrorAlbedo, HalfMirrorReflectivity, "half mirror"), "floor");
+        var light = new QuadLight(new Vector3(-1, 1.5f, -4), new Vector3(2, 0, 0), new Vector3(0, 0, 2), new Vector3(6, 6, 6));
+        scene.Add(light.Shape, Material.Light(light.Emittance), "light");
+        return new LitScene(scene, [light]);
+    }
+
+    public const float GlassIor = 1.5f;
+
+    /// <summary>
+    /// A 6 x 6 glass slab, 0.3 thick, turned <paramref name="degrees"/> about the vertical, between the camera
+    /// and a light. Light reaches the camera only through both faces: with reflectance R at each face
+    /// (Fresnel; the same from either side) the paths that cross, after any number of inner reflections,
+    /// carry (1 - R)^2 (1 + R^2 + R^4 + ...) = (1 - R) / (1 + R) of the light. Reflected light misses the light.
+    /// </summary>
+    public static LitScene GlassSlab(float degrees)
+    {
+        var scene = new Scene($"glass slab at {degrees} degrees")
+        {
+            Camera = new Camera(new Vector3(0, 0, 5), Vector3.Zero, Vector3.UnitY, 10),
+        };
+        scene.Add(new Box(Matrix4x4.CreateScale(3, 3, 0.15f) * Matrix4x4.CreateRotationY(degrees * MathF.PI / 180)), Material.Glass(GlassIor), "slab");
+        var light = new QuadLight(new Vector3(-3, -3, -4), new Vector3(6, 0, 0), new Vector3(0, 6, 0), new Vector3(4, 5, 6));
+        scene.Add(light.Shape, Material.Light(light.Emittance), "light");
+        return new LitScene(scene, [light]);
+    }
+
+    /// <summary>A clear glass sphere under a white sky: glass absorbs nothing, so every pixel converges to 1.</summary>
+    public static Scene GlassSphereUnderSky()
+    {
+        var scene = new Scene("glass sphere under the sky")
+        {
+            Camera = new Camera(new Vector3(0, 0, 5), Vector3.Zero, Vector3.UnitY, 30),
+            environment = Vector3.One,
+        };
+        scene.Add(new Sphere(Vector3.Zero, 1), Material.Glass(GlassIor), "glass sphere");
+        return scene;
+    }
+
+    /// <summary>The Cornell box with a tinted mirror sphere and a half mirror added: for the invariant checks of Exercise 5.</summary>
+    public static Scene CornellWithMirrors()
+    {
+        Scene scene = Scenes.BuiltIn.Cornell.Create();
+        scene.Add(new Sphere(new Vector3(0.45f, 0.85f, 0.3f), 0.2f), Material.Mirror(MirrorTint), "mirror sphere");
+        scene.Add(new Sphere(new Vector3(-0.45f, 1.5f, 0.2f), 0.2f), Material.PartialMirror(HalfMirrorAlbedo, 0.5f), "half mirror sphere");
+        return scene;
+    }
+
+    /// <summary>The primary rays through the centres of a <paramref name="width"/> x <paramref name="height"/> grid over the scene's camera.</summary>
+    public static IEnumerable<Ray> PixelCentres(Scene scene, int width, int height)
+    {
+        CameraView view = scene.Camera.ForImage(width, height);
+        for (int y = 0; y < height; y++)
+            for (int x = 0; x < width; x++)
+                yield return view.Generate(x + 0.5f, y + 0.5f);
+    }
+
+    /// <summary>The ray after <see cref="Scene.Intersect"/>: where it hits, if anywhere.</summary>
+    public static Ray Traced(Scene scene, Ray ray)
+    {
+        scene.Prepare().Intersect(ref ray);
+        return ray;
+    }
+}

@@ -1,0 +1,68 @@
+using PathTracing.Kernels;
+
+namespace PathTracing.Assignments.Grading;
+
+/// <summary>
+/// A kernel's estimates along each probe ray: per probe and channel the mean of a fixed number of
+/// samples and the variance of that mean, plus counts of samples no radiance can be (NaN, infinite,
+/// negative). Sample s of probe i draws from the stream (seed, s, i), so a measurement is the same on any
+/// number of threads.
+/// </summary>
+public sealed class Measurement
+{
+    private Measurement(int probes, int samples)
+    {
+        Mean = new double[3 * probes];
+        VarianceOfMean = new double[3 * probes];
+        SamplesPerProbe = samples;
+    }
+
+    /// <summary>Mean of probe i, channel c, at index 3 i + c.</summary>
+    public double[] Mean { get; }
+    public double[] VarianceOfMean { get; }
+    public int SamplesPerProbe { get; }
+    public long InvalidSamples { get; private set; }
+    public long NegativeSamples { get; private set; }
+    public long TotalSamples => (long)SamplesPerProbe * (Mean.Length / 3);
+
+    /// <summary>Runs <paramref name="kernel"/> <paramref name="samples"/> times along each ray of <paramref name="rays"/>.</summary>
+    /// <remarks>NaN and infinite samples count as black in the mean (as the accumulator does) and are counted.</remarks>
+    public static Measurement Of(IKernel kernel, IReadOnlyList<Ray> rays, int samples, uint seed)
+    {
+        var m = new Measurement(rays.Count, samples);
+        var invalid = new long[rays.Count];
+        var negative = new long[rays.Count];
+        Parallel.For(0, rays.Count, i =>
+        {
+            Span<double> sum = stackalloc double[3], squares = stackalloc double[3];
+            sum.Clear();
+            squares.Clear();
+            for (int s = 0; s < samples; s++)
+            {
+                var rng = new Rng(seed, (uint)s, (uint)i);
+                System.Numerics.Vector3 L = kernel.Sample(rays[i], ref rng);
+                if (!float.IsFinite(L.X) || !float.IsFinite(L.Y) || !float.IsFinite(L.Z))
+                {
+                    invalid[i]++;
+                    continue;
+                }
+                if (L.X < 0 || L.Y < 0 || L.Z < 0) negative[i]++;
+                sum[0] += L.X;
+                sum[1] += L.Y;
+                sum[2] += L.Z;
+                squares[0] += (double)L.X * L.X;
+                squares[1] += (double)L.Y * L.Y;
+                squares[2] += (double)L.Z * L.Z;
+            }
+            for (int c = 0; c < 3; c++)
+            {
+                double mean = sum[c] / samples;
+                m.Mean[3 * i + c] = mean;
+                m.VarianceOfMean[3 * i + c] = samples > 1 ? Math.Max(0, (squares[c] - samples * mean * mean) / (samples - 1)) / samples : 0;
+            }
+        });
+        m.InvalidSamples = invalid.Sum();
+        m.NegativeSamples = negative.Sum();
+        return m;
+    }
+}

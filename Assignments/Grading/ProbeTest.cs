@@ -1,0 +1,118 @@
+using System.Globalization;
+using System.Numerics;
+using MathNet.Numerics.Distributions;
+using PathTracing.Kernels;
+
+namespace PathTracing.Assignments.Grading;
+
+/// <summary>
+/// The mean test of the estimator graders: is a kernel's measured mean along every probe consistent with
+/// the exact value, given the measured noise? Each probe and channel gives z = (mean - expected) / standard
+/// error; under a correct kernel the z are close to N(0, 1), so sum z^2 is chi-square with one degree of
+/// freedom per score and no |z| is large. A wrong kernel's bias does not shrink with the sample count
+/// while the standard error does, so its z grow as the square root of the samples.
+/// </summary>
+public static class ProbeTest
+{
+    /// <summary>
+    /// The probability that a correct kernel fails one test by chance: 1e-7, so that over the ~30 checks
+    /// and 20 seeds of the robustness run a false failure is not expected (6e-5). Wrong solutions in the
+    /// catalogue miss by tens of standard errors, so this costs no power.
+    /// </summary>
+    public const double FalseFailureProbability = 1e-7;
+
+    /// <summary>
+    /// The smallest error taken as real, relative to the value: float rounding and the quadrature of the
+    /// exact values are good to 1e-4, and an estimator with no noise (a mirror seeing the sky) would
+    /// otherwise fail on rounding alone.
+    /// </summary>
+    public const double RelativeTolerance = 1e-3;
+
+    /// <summary>Measures <paramref name="kernel"/> on <paramref name="probes"/> and tests the means.</summary>
+    public static CheckOutcome Run(IKernel kernel, ProbeSet probes, int samplesPerProbe, uint seed, string what)
+    {
+        Measurement m = Measurement.Of(kernel, probes.Rays, samplesPerProbe, seed);
+        return Evaluate(probes, m, what);
+    }
+
+    /// <summary>The test's verdict on a measurement, with a diagnosis when it fails.</summary>
+    public static CheckOutcome Evaluate(ProbeSet probes, Measurement m, string what)
+    {
+        Vector3 scale = Vector3.Zero;
+        for (int i = 0; i < probes.Count; i++) scale += probes.Expected[i] / probes.Count;
+        Score correct = ScoreOf(probes, m, i => probes.Expected[i], scale);
+        double bound = ChiSquared.InvCDF(correct.Count, 1 - FalseFailureProbability);
+        double zBound = Normal.InvCDF(0, 1, 1 - FalseFailureProbability / (2 * correct.Count));
+        string ratio = RatioText(probes, m);
+        string statistics = string.Create(CultureInfo.InvariantCulture,
+            $"chi^2 {correct.ChiSquare:F1} over {correct.Count} probe values (bound {bound:F1}), max |z| {correct.MaxAbsZ:F1} (bound {zBound:F1}), {m.SamplesPerProbe} samples each");
+        if (m.InvalidSamples > 0)
+            return CheckOutcome.Fail($"{what}: {m.InvalidSamples} of {m.TotalSamples} samples were NaN or infinite (a division by zero, " +
+                "a zero-length vector normalised, or a pdf of 0?); radiance must be a finite colour");
+        if (m.NegativeSamples > 0)
+            return CheckOutcome.Fail($"{what}: {m.NegativeSamples} of {m.TotalSamples} samples had negative radiance: a cosine below zero " +
+                "was used (a direction below the surface, or a light seen from behind); light is never negative");
+        if (correct.ChiSquare <= bound && correct.MaxAbsZ <= zBound)
+            return CheckOutcome.Pass($"{what}: agrees with the exact values (measured/expected {ratio}; {statistics})");
+
+        string diagnosis = Diagnose(probes, m, scale, correct, bound);
+        return CheckOutcome.Fail($"{what}: measured/expected {ratio}, not 1 within the noise ({statistics}; worst at probe {correct.Worst}). {diagnosis}");
+    }
+
+    private static string Diagnose(ProbeSet probes, Measurement m, Vector3 scale, Score correct, double bound)
+    {
+        (string Message, Score Score)? best = null;
+        foreach ((string message, Func<int, Vector3> value) in probes.Hypotheses())
+        {
+            Score s = ScoreOf(probes, m, value, scale);
+            if (best is null || s.ChiSquare < best.Value.Score.ChiSquare) best = (message, s);
+        }
+        if (best is { } b && b.Score.ChiSquare <= 3 * bound)
+            return $"The measurements match this mistake: {b.Message}";
+        if (best is { } c && c.Score.ChiSquare <= 0.1 * correct.ChiSquare)
+            return $"The nearest known mistake: {c.Message}";
+        return (probes.Hint is null ? "" : probes.Hint + " ") + "It matches none of the usual mistakes exactly; compare your code line by line with the slide's listing.";
+    }
+
+    private readonly record struct Score(double ChiSquare, int Count, double MaxAbsZ, int Worst);
+
+    private static Score ScoreOf(ProbeSet probes, Measurement m, Func<int, Vector3> value, Vector3 scale)
+    {
+        double chi = 0, maxAbsZ = 0;
+        int count = 0, worst = 0;
+        for (int i = 0; i < probes.Count; i++)
+        {
+            Vector3 v = value(i);
+            for (int c = 0; c < 3; c++)
+            {
+                double expected = v[c];
+                double floor = RelativeTolerance * Math.Max(Math.Abs(expected), 0.05 * scale[c] + 1e-6);
+                double z = (m.Mean[3 * i + c] - expected) / Math.Sqrt(m.VarianceOfMean[3 * i + c] + floor * floor);
+                chi += z * z;
+                count++;
+                if (Math.Abs(z) > maxAbsZ)
+                {
+                    maxAbsZ = Math.Abs(z);
+                    worst = i;
+                }
+            }
+        }
+        return new Score(chi, count, maxAbsZ, worst);
+    }
+
+    private static string RatioText(ProbeSet probes, Measurement m)
+    {
+        var parts = new string[3];
+        for (int c = 0; c < 3; c++)
+        {
+            double measured = 0, expected = 0;
+            for (int i = 0; i < probes.Count; i++)
+            {
+                measured += m.Mean[3 * i + c];
+                expected += probes.Expected[i][c];
+            }
+            parts[c] = expected > 0 ? (measured / expected).ToString("0.000", CultureInfo.InvariantCulture) : "-";
+        }
+        return parts.Distinct().Count() == 1 ? parts[0] : $"(R {parts[0]}, G {parts[1]}, B {parts[2]})";
+    }
+}
