@@ -52,7 +52,7 @@ public static class DirectLightIntegral
                     cs += cos_i * cos_o / d2;
                     facing++;
                     const float offset = 1e-3f;
-                    if (scene.IsOccluded(new Ray(P + offset * N, L, dist - 2 * offset))) continue;
+                    if (scene.IsOccluded(new Ray(P + offset * L, L, dist - 2 * offset))) continue;
                     visible++;
                     c += cos_i * cos_o / d2;
                     ci += cos_o / d2;

@@ -84,6 +84,28 @@ public static class GradingScenes
         return scene;
     }
 
+    /// <summary>
+    /// A Cornell-like box (white floor, ceiling and back wall, red and green side walls, a white block) lit by a
+    /// light that covers most of the ceiling, so that paths find it often: colour bleeding and many bounces,
+    /// with little enough noise that a few hundred samples per probe compare two kernels well.
+    /// </summary>
+    public static Scene BrightBox()
+    {
+        var scene = new Scene("bright box")
+        {
+            Camera = new Camera(new Vector3(0, 1, 3.4f), new Vector3(0, 0.9f, 0), Vector3.UnitY, 45),
+        };
+        Material white = Material.Diffuse(new Vector3(0.75f), "white");
+        scene.Add(new Rectangle(new Vector3(-1, 0, 1), new Vector3(2, 0, 0), new Vector3(0, 0, -2)), white, "floor");
+        scene.Add(new Rectangle(new Vector3(-1, 2, -1), new Vector3(2, 0, 0), new Vector3(0, 0, 2)), white, "ceiling");
+        scene.Add(new Rectangle(new Vector3(-1, 0, -1), new Vector3(2, 0, 0), new Vector3(0, 2, 0)), white, "back wall");
+        scene.Add(new Rectangle(new Vector3(-1, 0, 1), new Vector3(0, 0, -2), new Vector3(0, 2, 0)), Material.Diffuse(new Vector3(0.75f, 0.2f, 0.15f), "red"), "left wall");
+        scene.Add(new Rectangle(new Vector3(1, 0, -1), new Vector3(0, 0, 2), new Vector3(0, 2, 0)), Material.Diffuse(new Vector3(0.2f, 0.7f, 0.2f), "green"), "right wall");
+        scene.Add(Box.FromCorners(new Vector3(-0.6f, 0, -0.6f), new Vector3(-0.05f, 1.1f, -0.1f)), white, "block");
+        scene.Add(new Rectangle(new Vector3(-0.7f, 1.99f, -0.7f), new Vector3(1.4f, 0, 0), new Vector3(0, 0, 1.4f)), Material.Light(new Vector3(3)), "light");
+        return scene;
+    }
+
     /// <summary>The tint of the graders' mirrors: a mirror that keeps more red than blue (slide 37's red mirror).</summary>
     public static readonly Vector3 MirrorTint = new(0.9f, 0.6f, 0.3f);
 
@@ -121,7 +143,7 @@ public static class GradingScenes
     public static readonly Vector3 HalfMirrorAlbedo = new(0.8f, 0.7f, 0.6f);
 
     /// <summary>
-    /// A half-reflective floor under a 2 x 2 light that the camera sees in its mirror image: half of each
+    /// A half-reflective floor under a 3 x 2.5 light that the camera sees in its mirror image: half of each
     /// pixel's value is the mirrored light (tinted), half the diffuse direct light, both known exactly.
     /// </summary>
     public static LitScene HalfMirrorFloor()
@@ -132,7 +154,7 @@ public static class GradingScenes
         };
         scene.Add(new Rectangle(new Vector3(-6, 0, 6), new Vector3(12, 0, 0), new Vector3(0, 0, -12)),
             Material.PartialMirror(HalfMirrorAlbedo, HalfMirrorReflectivity, "half mirror"), "floor");
-        var light = new QuadLight(new Vector3(-1, 1.5f, -4), new Vector3(2, 0, 0), new Vector3(0, 0, 2), new Vector3(6, 6, 6));
+        var light = new QuadLight(new Vector3(-1.5f, 1.5f, -4), new Vector3(3, 0, 0), new Vector3(0, 0, 2.5f), new Vector3(6, 6, 6));
         scene.Add(light.Shape, Material.Light(light.Emittance), "light");
         return new LitScene(scene, [light]);
     }

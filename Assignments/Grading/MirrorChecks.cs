@@ -28,7 +28,7 @@ public static class MirrorChecks
         new(Graders.Mirrors, "a half-reflective floor is a mirror for half of the paths", 5, (s, seed) =>
         {
             GradingScenes.LitScene lit = GradingScenes.HalfMirrorFloor();
-            return ProbeTest.Run(s.Mirrors(lit.Scene), HalfMirror(lit), 400, seed, "floor of reflectivity 0.5 under a light");
+            return ProbeTest.Run(s.Mirrors(lit.Scene), HalfMirror(lit), 1000, seed, "floor of reflectivity 0.5 under a light");
         }),
         new(Graders.Mirrors, "radiance is finite and never negative", 2, (s, seed) =>
             Invariants.FiniteAndNotNegative(s.Mirrors, GradingScenes.CornellWithMirrors(), 16, 16, seed)),

@@ -22,8 +22,14 @@ public static class PathTracerChecks
                 "uniform hemisphere. Paths cut short (a small depth limit, a missing bounce) lose light; a wrong factor compounds with every bounce."),
                 200, seed, "open white box with a white sphere under a sky of 1");
         }),
-        new(Graders.PathTracer, "the Cornell box agrees with the reference path tracer", 6, (s, seed) =>
-            ReferenceComparison.Run(s.PathTracer, scene => new PathTracer(scene), Cornell.Create, 32, 32, seed, "Cornell box, 32x32, 32 spp")),
+        new(Graders.PathTracer, "a lit box agrees with the reference path tracer, bounce for bounce", 6, (s, seed) =>
+        {
+            Scene scene = GradingScenes.BrightBox();
+            return ProbeTest.RunAgainst(s.PathTracer(scene), new PathTracer(scene), GradingScenes.PixelCentres(scene, 12, 12).ToArray(), 400, seed,
+                "box with coloured walls under a large ceiling light",
+                "Light that bounces several times (the walls' colours on the floor) must come out as the reference's: every bounce " +
+                "multiplies by 2 pi * (albedo / pi) * cos(theta_i) (slide 31).");
+        }),
         new(Graders.PathTracer, "radiance is finite and never negative", 3, (s, seed) =>
             Invariants.FiniteAndNotNegative(s.PathTracer, Cornell.Create(), 16, 16, seed)),
     ];

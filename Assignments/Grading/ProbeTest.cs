@@ -7,7 +7,7 @@ namespace PathTracing.Assignments.Grading;
 
 /// <summary>
 /// The mean test of the estimator graders: is a kernel's measured mean along every probe consistent with
-/// the exact value, given the measured noise? Each probe and channel gives z = (mean - expected) / standard
+/// the exact value, given the measured noise? Each group of probes and channel gives z = (mean - expected) / standard
 /// error; under a correct kernel the z are close to N(0, 1), so sum z^2 is chi-square with one degree of
 /// freedom per score and no |z| is large. A wrong kernel's bias does not shrink with the sample count
 /// while the standard error does, so its z grow as the square root of the samples.
@@ -35,17 +35,34 @@ public static class ProbeTest
         return Evaluate(probes, m, what);
     }
 
+    /// <summary>
+    /// The two-sample form, where no exact value is known: <paramref name="reference"/> is measured along the same rays with
+    /// an unrelated seed, its means stand for the expected values and its noise is added to the tested kernel's.
+    /// </summary>
+    public static CheckOutcome RunAgainst(IKernel kernel, IKernel reference, IReadOnlyList<Ray> rays, int samplesPerProbe, uint seed,
+        string what, string? hint = null)
+    {
+        Measurement theirs = Measurement.Of(reference, rays, samplesPerProbe, seed ^ 0x5EED5EEDu);
+        var probes = new ProbeSet { Hint = hint };
+        for (int i = 0; i < rays.Count; i++)
+            probes.Add(rays[i], new Vector3((float)theirs.Mean[3 * i], (float)theirs.Mean[3 * i + 1], (float)theirs.Mean[3 * i + 2]));
+        probes.WithFactor(0.5f, "radiance is about half the reference's: light is lost at every bounce or paths end too early")
+            .WithFactor(2, "radiance is about twice the reference's: energy is created (a missing cosine? a factor applied twice?)");
+        Measurement m = Measurement.Of(kernel, rays, samplesPerProbe, seed);
+        return Evaluate(probes, m, what, theirs);
+    }
+
     /// <summary>The test's verdict on a measurement, with a diagnosis when it fails.</summary>
-    public static CheckOutcome Evaluate(ProbeSet probes, Measurement m, string what)
+    public static CheckOutcome Evaluate(ProbeSet probes, Measurement m, string what, Measurement? referenceNoise = null)
     {
         Vector3 scale = Vector3.Zero;
         for (int i = 0; i < probes.Count; i++) scale += probes.Expected[i] / probes.Count;
-        Score correct = ScoreOf(probes, m, i => probes.Expected[i], scale);
+        Score correct = ScoreOf(probes, m, i => probes.Expected[i], scale, referenceNoise);
         double bound = ChiSquared.InvCDF(correct.Count, 1 - FalseFailureProbability);
         double zBound = Normal.InvCDF(0, 1, 1 - FalseFailureProbability / (2 * correct.Count));
         string ratio = RatioText(probes, m);
         string statistics = string.Create(CultureInfo.InvariantCulture,
-            $"chi^2 {correct.ChiSquare:F1} over {correct.Count} probe values (bound {bound:F1}), max |z| {correct.MaxAbsZ:F1} (bound {zBound:F1}), {m.SamplesPerProbe} samples each");
+            $"chi^2 {correct.ChiSquare:F1} over {correct.Count} group means of {probes.Count} probes (bound {bound:F1}), max |z| {correct.MaxAbsZ:F1} (bound {zBound:F1}), {m.SamplesPerProbe} samples each");
         if (m.InvalidSamples > 0)
             return CheckOutcome.Fail($"{what}: {m.InvalidSamples} of {m.TotalSamples} samples were NaN or infinite (a division by zero, " +
                 "a zero-length vector normalised, or a pdf of 0?); radiance must be a finite colour");
@@ -53,18 +70,18 @@ public static class ProbeTest
             return CheckOutcome.Fail($"{what}: {m.NegativeSamples} of {m.TotalSamples} samples had negative radiance: a cosine below zero " +
                 "was used (a direction below the surface, or a light seen from behind); light is never negative");
         if (correct.ChiSquare <= bound && correct.MaxAbsZ <= zBound)
-            return CheckOutcome.Pass($"{what}: agrees with the exact values (measured/expected {ratio}; {statistics})");
+            return CheckOutcome.Pass($"{what}: agrees with the {(referenceNoise is null ? "exact values" : "reference kernel")} (measured/expected {ratio}; {statistics})");
 
-        string diagnosis = Diagnose(probes, m, scale, correct, bound);
-        return CheckOutcome.Fail($"{what}: measured/expected {ratio}, not 1 within the noise ({statistics}; worst at probe {correct.Worst}). {diagnosis}");
+        string diagnosis = Diagnose(probes, m, scale, correct, bound, referenceNoise);
+        return CheckOutcome.Fail($"{what}: measured/expected {ratio}, not 1 within the noise ({statistics}; worst in the group from probe {correct.Worst}). {diagnosis}");
     }
 
-    private static string Diagnose(ProbeSet probes, Measurement m, Vector3 scale, Score correct, double bound)
+    private static string Diagnose(ProbeSet probes, Measurement m, Vector3 scale, Score correct, double bound, Measurement? referenceNoise)
     {
         (string Message, Score Score)? best = null;
         foreach ((string message, Func<int, Vector3> value) in probes.Hypotheses())
         {
-            Score s = ScoreOf(probes, m, value, scale);
+            Score s = ScoreOf(probes, m, value, scale, referenceNoise);
             if (best is null || s.ChiSquare < best.Value.Score.ChiSquare) best = (message, s);
         }
         if (best is { } b && b.Score.ChiSquare <= 3 * bound)
@@ -76,24 +93,41 @@ public static class ProbeTest
 
     private readonly record struct Score(double ChiSquare, int Count, double MaxAbsZ, int Worst);
 
-    private static Score ScoreOf(ProbeSet probes, Measurement m, Func<int, Vector3> value, Vector3 scale)
+    /// <summary>
+    /// How many groups the probes are pooled into before testing. A probe lit by a rare event (a small light found by a
+    /// hemisphere ray, a path that survives Russian roulette) has, over a few hundred samples, a sample variance far below
+    /// its true variance, or none at all; the mean of a group of neighbouring probes has many more samples, its variance
+    /// estimate is sound and its z close to Gaussian. Groups follow the probes' order (image rows), so a mistake that
+    /// grows across the image (a missing cosine, a missing 1 / dist^2) still shows as a pattern between groups.
+    /// </summary>
+    public const int Groups = 16;
+
+    private static Score ScoreOf(ProbeSet probes, Measurement m, Func<int, Vector3> value, Vector3 scale, Measurement? referenceNoise)
     {
         double chi = 0, maxAbsZ = 0;
         int count = 0, worst = 0;
-        for (int i = 0; i < probes.Count; i++)
+        int groups = Math.Min(Groups, probes.Count);
+        for (int g = 0; g < groups; g++)
         {
-            Vector3 v = value(i);
+            int first = g * probes.Count / groups, end = (g + 1) * probes.Count / groups;
+            int n = end - first;
             for (int c = 0; c < 3; c++)
             {
-                double expected = v[c];
+                double expected = 0, mean = 0, variance = 0;
+                for (int i = first; i < end; i++)
+                {
+                    expected += value(i)[c] / n;
+                    mean += m.Mean[3 * i + c] / n;
+                    variance += (m.VarianceOfMean[3 * i + c] + (referenceNoise?.VarianceOfMean[3 * i + c] ?? 0)) / ((double)n * n);
+                }
                 double floor = RelativeTolerance * Math.Max(Math.Abs(expected), 0.05 * scale[c] + 1e-6);
-                double z = (m.Mean[3 * i + c] - expected) / Math.Sqrt(m.VarianceOfMean[3 * i + c] + floor * floor);
+                double z = (mean - expected) / Math.Sqrt(variance + floor * floor);
                 chi += z * z;
                 count++;
                 if (Math.Abs(z) > maxAbsZ)
                 {
                     maxAbsZ = Math.Abs(z);
-                    worst = i;
+                    worst = first;
                 }
             }
         }
