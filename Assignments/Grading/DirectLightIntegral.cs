@@ -26,7 +26,7 @@ public static class DirectLightIntegral
         double VisibleFraction);
 
     /// <summary>Midpoints per edge of each light: the integrand is smooth where no shadow edge crosses the light.</summary>
-    public const int Resolution = 48;
+    public const int Resolution = 40;
 
     /// <summary>The terms at point <paramref name="P"/> with unit normal <paramref name="N"/> and albedo <paramref name="albedo"/>.</summary>
     public static Terms At(Scene scene, Vector3 P, Vector3 N, Vector3 albedo, IReadOnlyList<QuadLight> lights)

@@ -48,7 +48,7 @@ public static class GradingScenes
     public static QuadLight WallLight => new(new Vector3(-1.5f, 0.3f, -0.5f), Vector3.UnitY, Vector3.UnitZ, new Vector3(9, 9, 9));
 
     /// <summary>A 12 x 12 diffuse floor at y = 0 under <paramref name="lights"/>, seen from above; the sky is black.</summary>
-    /// <param name="occluder">Adds a small box between the overhead light and the floor, to cast a shadow.</param>
+    /// <param name="occluder">Adds a flat 1.2 x 1.2 box between the overhead light and the floor: an umbra of about 1.3 x 1.3 around the origin.</param>
     public static LitScene Floor(IReadOnlyList<QuadLight> lights, bool occluder = false)
     {
         var scene = new Scene("lit floor")
@@ -58,7 +58,7 @@ public static class GradingScenes
         scene.Add(new Rectangle(new Vector3(-6, 0, 6), new Vector3(12, 0, 0), new Vector3(0, 0, -12)), Material.Diffuse(FloorAlbedo, "floor"), "floor");
         for (int i = 0; i < lights.Count; i++) scene.Add(lights[i].Shape, Material.Light(lights[i].Emittance), $"light {i}");
         if (occluder)
-            scene.Add(Box.FromCorners(new Vector3(-0.3f, 0.7f, -0.3f), new Vector3(0.3f, 0.8f, 0.3f)), Material.Diffuse(new Vector3(0.5f), "occluder"), "occluder");
+            scene.Add(Box.FromCorners(new Vector3(-0.6f, 0.5f, -0.6f), new Vector3(0.6f, 0.55f, 0.6f)), Material.Diffuse(new Vector3(0.5f), "occluder"), "occluder");
         return new LitScene(scene, lights);
     }
 

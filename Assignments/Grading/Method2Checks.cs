@@ -27,6 +27,7 @@ public static class Method2Checks
     private static CheckOutcome Floor(Submission s, uint seed, IReadOnlyList<QuadLight> lights, bool occluder, string what)
     {
         GradingScenes.LitScene lit = GradingScenes.Floor(lights, occluder);
-        return ProbeTest.Run(s.Method2(lit.Scene), KernelProbes.FloorDirectLight(lit, 12, method2: true), Samples, seed, what);
+        ProbeSet probes = ProbeCache.Get($"floor, method 2: {what}", () => KernelProbes.FloorDirectLight(lit, 12, method2: true));
+        return ProbeTest.Run(s.Method2(lit.Scene), probes, Samples, seed, what);
     }
 }

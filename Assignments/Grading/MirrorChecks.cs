@@ -10,7 +10,7 @@ public static class MirrorChecks
         new(Graders.Mirrors, "a tinted mirror facing a light shows tint x light", 5, (s, seed) =>
         {
             GradingScenes.LitScene lit = GradingScenes.MirrorFacingLight();
-            return ProbeTest.Run(s.Mirrors(lit.Scene), MirrorFacingLight(lit), 100, seed, "mirror of tint (0.9, 0.6, 0.3) turned towards a light");
+            return ProbeTest.Run(s.Mirrors(lit.Scene), ProbeCache.Get("mirror facing a light", () => MirrorFacingLight(lit)), 100, seed, "mirror of tint (0.9, 0.6, 0.3) turned towards a light");
         }),
         new(Graders.Mirrors, "a tinted mirror sphere under a white sky shows its tint", 3, (s, seed) =>
         {
@@ -28,7 +28,7 @@ public static class MirrorChecks
         new(Graders.Mirrors, "a half-reflective floor is a mirror for half of the paths", 5, (s, seed) =>
         {
             GradingScenes.LitScene lit = GradingScenes.HalfMirrorFloor();
-            return ProbeTest.Run(s.Mirrors(lit.Scene), HalfMirror(lit), 1000, seed, "floor of reflectivity 0.5 under a light");
+            return ProbeTest.Run(s.Mirrors(lit.Scene), ProbeCache.Get("half mirror floor", () => HalfMirror(lit)), 1000, seed, "floor of reflectivity 0.5 under a light");
         }),
         new(Graders.Mirrors, "radiance is finite and never negative", 2, (s, seed) =>
             Invariants.FiniteAndNotNegative(s.Mirrors, GradingScenes.CornellWithMirrors(), 16, 16, seed)),

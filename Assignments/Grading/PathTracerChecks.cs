@@ -11,7 +11,8 @@ public static class PathTracerChecks
         new(Graders.PathTracer, "tinted furnace: the sphere converges to its albedo", 6, (s, seed) =>
         {
             Scene scene = GradingScenes.TintedFurnace();
-            return ProbeTest.Run(s.PathTracer(scene), KernelProbes.Furnace(scene, GradingScenes.FurnaceAlbedo, 12), 300, seed,
+            ProbeSet probes = ProbeCache.Get("tinted furnace 12", () => KernelProbes.Furnace(scene, GradingScenes.FurnaceAlbedo, 12));
+            return ProbeTest.Run(s.PathTracer(scene), probes, 300, seed,
                 "sphere of albedo (0.8, 0.5, 0.2) under a sky of 1");
         }),
         new(Graders.PathTracer, "white box under a white sky: every pixel is 1, after any number of bounces", 5, (s, seed) =>

@@ -44,8 +44,27 @@ public static class SamplingChecks
         return directions;
     }
 
-    private static IEnumerable<(Vector3 N, Vector3[] Directions)> DrawAll(HemisphereSampler sampler, uint seed) =>
-        Normals.Select((N, i) => (N, Draw(sampler, N, i, seed)));
+    private static readonly object Gate = new();
+    private static (HemisphereSampler Sampler, uint Seed, Vector3[][] Directions)? last;
+
+    /// <summary>The directions around every normal; the five checks of one grading share one draw.</summary>
+    private static IEnumerable<(Vector3 N, Vector3[] Directions)> DrawAll(HemisphereSampler sampler, uint seed)
+    {
+        Vector3[][] directions;
+        lock (Gate)
+        {
+            if (last is { } l && ReferenceEquals(l.Sampler, sampler) && l.Seed == seed)
+            {
+                directions = l.Directions;
+            }
+            else
+            {
+                directions = Normals.Select((N, i) => Draw(sampler, N, i, seed)).ToArray();
+                last = (sampler, seed, directions);
+            }
+        }
+        return Normals.Select((N, i) => (N, directions[i]));
+    }
 
     private static string F(double v) => v.ToString("0.####", CultureInfo.InvariantCulture);
 

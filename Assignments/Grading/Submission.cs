@@ -45,9 +45,11 @@ public sealed record Submission(
     /// <see cref="Student"/> when <c>PATHTRACER_GRADE=student</c>, <see cref="Reference"/> when it is unset
     /// or <c>reference</c>; any other value is an error that names the accepted ones.
     /// </summary>
-    public static Submission FromEnvironment()
+    public static Submission FromEnvironment() => FromSetting(Environment.GetEnvironmentVariable(EnvironmentVariable));
+
+    /// <summary>The submission a value of <see cref="EnvironmentVariable"/> names.</summary>
+    public static Submission FromSetting(string? value)
     {
-        string? value = Environment.GetEnvironmentVariable(EnvironmentVariable);
         return value?.Trim().ToLowerInvariant() switch
         {
             null or "" or "reference" => Reference,

@@ -1,0 +1,66 @@
+using System.Text;
+using PathTracing.Assignments.Grading;
+using PathTracing.Tests.Grading.Solutions;
+using Xunit;
+
+namespace PathTracing.Tests.Grading;
+
+/// <summary>
+/// How often the graders are wrong by chance: every correct solution (the reference and the catalogue's alternatives)
+/// and every wrong one is graded with seeds 1 .. N. Goal: no correct solution ever loses a point, no wrong one ever
+/// earns full marks. Off in CI (fixed seeds there): run with
+/// <c>PATHTRACER_GRADING_SEEDS=20 dotnet test Tests --filter Category=GradingRobustness</c>.
+/// </summary>
+[Trait("Category", "GradingRobustness")]
+public sealed class GraderRobustnessTests(ITestOutputHelper output)
+{
+    public const string SeedsVariable = "PATHTRACER_GRADING_SEEDS";
+
+    [Fact]
+    public void Over_many_seeds_no_correct_solution_fails_and_no_wrong_one_passes()
+    {
+        string? setting = Environment.GetEnvironmentVariable(SeedsVariable);
+        if (string.IsNullOrEmpty(setting)) Assert.Skip($"set {SeedsVariable}=20 to grade every catalogue solution with 20 seeds");
+        if (!int.TryParse(setting, out int seeds) || seeds < 1) throw new ArgumentException($"{SeedsVariable}={setting}: expected a positive whole number");
+
+        var correct = new List<CatalogueEntry>(Catalogue.Correct);
+        correct.AddRange(Graders.Exercises.Select(e => new CatalogueEntry($"reference, exercise {e.Number}", e, Submission.Reference)));
+        var report = new StringBuilder();
+        int correctFailures = 0, wrongPasses = 0;
+        report.AppendLine($"Correct solutions: gradings that lost points, of {seeds} seeds (goal 0)");
+        foreach (CatalogueEntry entry in correct)
+        {
+            var lost = new Dictionary<string, int>();
+            int failedGradings = 0;
+            for (uint seed = 1; seed <= seeds; seed++)
+            {
+                GradeReport r = Graders.Grade(entry.Submission, seed, [entry.Exercise.Number]);
+                if (r.Score < r.MaxScore) failedGradings++;
+                foreach (CheckResult c in r.Results.Where(c => c.Status != CheckStatus.Passed))
+                    lost[c.Check.Id] = lost.GetValueOrDefault(c.Check.Id) + 1;
+            }
+            correctFailures += failedGradings;
+            report.AppendLine($"  {failedGradings,3}/{seeds}  {entry.Name}{(lost.Count > 0 ? "  (" + string.Join("; ", lost.Select(l => $"{l.Key} x{l.Value}")) + ")" : "")}");
+        }
+        report.AppendLine($"Wrong solutions: gradings with full marks, of {seeds} seeds (goal 0); the checks that caught it, and how often");
+        foreach (CatalogueEntry entry in Catalogue.Wrong)
+        {
+            var caught = new Dictionary<string, int>();
+            int passedGradings = 0;
+            for (uint seed = 1; seed <= seeds; seed++)
+            {
+                GradeReport r = Graders.Grade(entry.Submission, seed, [entry.Exercise.Number]);
+                if (r.Score == r.MaxScore) passedGradings++;
+                foreach (CheckResult c in r.Results.Where(c => c.Status == CheckStatus.Failed))
+                    caught[c.Check.Name] = caught.GetValueOrDefault(c.Check.Name) + 1;
+            }
+            wrongPasses += passedGradings;
+            report.AppendLine($"  {passedGradings,3}/{seeds}  {entry.Name}  ({string.Join("; ", caught.Select(c => $"{c.Key} x{c.Value}"))})");
+        }
+        report.AppendLine($"Total: {correctFailures} failed gradings of correct solutions, {wrongPasses} passed gradings of wrong ones");
+        output.WriteLine(report.ToString());
+        string? file = Environment.GetEnvironmentVariable("PATHTRACER_GRADING_ROBUSTNESS_REPORT");
+        if (!string.IsNullOrEmpty(file)) File.WriteAllText(file, report.ToString());
+        Assert.True(correctFailures == 0 && wrongPasses == 0, report.ToString());
+    }
+}
