@@ -62,7 +62,7 @@ public static class GradingScenes
         return new LitScene(scene, lights);
     }
 
-    /// <summary>An open box (floor and four walls) and a sphere, every surface white (albedo 1), under a white sky.</summary>
+    /// <summary>An open 2 x 2 box (floor and four walls 0.6 high) and a sphere, every surface white (albedo 1), under a white sky.</summary>
     /// <remarks>
     /// The white furnace of slide 36's particle view: no surface absorbs, so every path ends in the sky and
     /// every pixel converges to exactly 1, however many bounces the box's corners take.
@@ -76,10 +76,10 @@ public static class GradingScenes
         };
         Material white = Material.Diffuse(Vector3.One, "white");
         scene.Add(new Rectangle(new Vector3(-1, 0, 1), new Vector3(2, 0, 0), new Vector3(0, 0, -2)), white, "floor");
-        scene.Add(new Rectangle(new Vector3(-1, 0, -1), new Vector3(2, 0, 0), new Vector3(0, 1, 0)), white, "back wall");
-        scene.Add(new Rectangle(new Vector3(-1, 0, 1), new Vector3(2, 0, 0), new Vector3(0, 1, 0)), white, "front wall");
-        scene.Add(new Rectangle(new Vector3(-1, 0, -1), new Vector3(0, 0, 2), new Vector3(0, 1, 0)), white, "left wall");
-        scene.Add(new Rectangle(new Vector3(1, 0, -1), new Vector3(0, 0, 2), new Vector3(0, 1, 0)), white, "right wall");
+        scene.Add(new Rectangle(new Vector3(-1, 0, -1), new Vector3(2, 0, 0), new Vector3(0, 0.6f, 0)), white, "back wall");
+        scene.Add(new Rectangle(new Vector3(-1, 0, 1), new Vector3(2, 0, 0), new Vector3(0, 0.6f, 0)), white, "front wall");
+        scene.Add(new Rectangle(new Vector3(-1, 0, -1), new Vector3(0, 0, 2), new Vector3(0, 0.6f, 0)), white, "left wall");
+        scene.Add(new Rectangle(new Vector3(1, 0, -1), new Vector3(0, 0, 2), new Vector3(0, 0.6f, 0)), white, "right wall");
         scene.Add(new Sphere(new Vector3(0.3f, 0.35f, -0.2f), 0.35f), white, "sphere");
         return scene;
     }

@@ -21,7 +21,7 @@ public static class PathTracerChecks
             return ProbeTest.Run(s.PathTracer(scene), KernelProbes.AllOne(scene, 12,
                 "With albedo 1 nothing is absorbed: each bounce's weight 2 pi * (albedo / pi) * cos(theta) has mean exactly 1 over the " +
                 "uniform hemisphere. Paths cut short (a small depth limit, a missing bounce) lose light; a wrong factor compounds with every bounce."),
-                200, seed, "open white box with a white sphere under a sky of 1");
+                300, seed, "open white box with a white sphere under a sky of 1");
         }),
         new(Graders.PathTracer, "a lit box agrees with the reference path tracer, bounce for bounce", 6, (s, seed) =>
         {
