@@ -75,6 +75,8 @@ internal static class Program
             if (output is not null) throw new ArgumentException("--out writes one grading; it cannot be combined with --seeds");
             return Robustness(submission, seed, seeds, only);
         }
+        if (output is not null && Path.GetDirectoryName(Path.GetFullPath(output)) is { } folder && !Directory.Exists(folder))
+            throw new IOException($"cannot write '{output}': folder '{folder}' does not exist");
         var clock = Stopwatch.StartNew();
         GradeReport report = Graders.Grade(submission, seed, only);
         Console.Write(ReportTable.Format(report));

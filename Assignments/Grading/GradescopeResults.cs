@@ -32,7 +32,7 @@ public static class GradescopeResults
             r.Score,
             r.MaxScore,
             r.Status == CheckStatus.Passed ? "passed" : "failed",
-            (r.Status == CheckStatus.NotAttempted ? "NOT ATTEMPTED. " : "") + r.Message)).ToList());
+            r.Message)).ToList());
 
     public static string ToJson(GradeReport report) => JsonSerializer.Serialize(From(report), Options);
 

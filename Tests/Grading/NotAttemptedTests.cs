@@ -70,7 +70,7 @@ public sealed class NotAttemptedTests
             Assert.Equal(root.GetProperty("score").GetInt32(), tests.Sum(t => t.GetProperty("score").GetInt32()));
             Assert.Equal(35, tests.Sum(t => t.GetProperty("max_score").GetInt32()));
             Assert.All(tests, t => Assert.False(string.IsNullOrWhiteSpace(t.GetProperty("name").GetString())));
-            Assert.Contains(tests, t => t.GetProperty("output").GetString()!.StartsWith("NOT ATTEMPTED", StringComparison.Ordinal));
+            Assert.Contains(tests, t => t.GetProperty("output").GetString()!.StartsWith("not attempted", StringComparison.Ordinal));
         }
         finally
         {
