@@ -10,7 +10,7 @@ public static class GlassChecks
     [
         new(Graders.Glass, "a glass slab seen head on transmits (1 - R) / (1 + R)", 6, (s, seed) => Slab(s, seed, 0)),
         new(Graders.Glass, "a glass slab at 60 degrees: Fresnel at oblique incidence", 7, (s, seed) => Slab(s, seed, 60)),
-        new(Graders.Glass, "a glass sphere under a white sky: every pixel is 1", 5, (s, seed) =>
+        new(Graders.Glass, "a glass sphere under a white sky: every pixel is 1 (no energy lost or created)", 5, (s, seed) =>
         {
             Scene scene = GradingScenes.GlassSphereUnderSky();
             return ProbeTest.Run(s.Glass(scene), KernelProbes.AllOne(scene, 10,

@@ -32,7 +32,7 @@ public static class GradingScenes
     public static readonly Vector3 FloorAlbedo = new(0.7f, 0.6f, 0.5f);
 
     /// <summary>A scene of a diffuse floor and rectangular lights, with the lights listed for <see cref="DirectLightIntegral"/>.</summary>
-    public sealed record LitScene(Scene Scene, IReadOnlyList<QuadLight> Lights);
+    public sealed record LitScene(Scene Scene, IReadOnlyList<QuadLight> Lights, bool HasOccluder = false);
 
     /// <summary>One 1 x 1 light facing down at height 1.5 over the origin.</summary>
     public static QuadLight OverheadLight => new(new Vector3(-0.5f, 1.5f, -0.5f), Vector3.UnitX, Vector3.UnitZ, new Vector3(10, 8, 6));
@@ -59,7 +59,7 @@ public static class GradingScenes
         for (int i = 0; i < lights.Count; i++) scene.Add(lights[i].Shape, Material.Light(lights[i].Emittance), $"light {i}");
         if (occluder)
             scene.Add(Box.FromCorners(new Vector3(-0.6f, 0.5f, -0.6f), new Vector3(0.6f, 0.55f, 0.6f)), Material.Diffuse(new Vector3(0.5f), "occluder"), "occluder");
-        return new LitScene(scene, lights);
+        return new LitScene(scene, lights, occluder);
     }
 
     /// <summary>An open 2 x 2 box (floor and four walls 0.6 high) and a sphere, every surface white (albedo 1), under a white sky.</summary>

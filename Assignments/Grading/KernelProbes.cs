@@ -65,7 +65,7 @@ public static class KernelProbes
     {
         Scene scene = lit.Scene.Prepare();
         int lights = lit.Lights.Count;
-        bool occluded = scene.Objects.Any(o => o.Name == "occluder");
+        bool occluded = lit.HasOccluder;
         var messages = new List<string>
         {
             "the cosine at the surface, cos(theta_i) = Dot(L, N), is missing (slides 16 and 22)",

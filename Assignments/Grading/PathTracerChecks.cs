@@ -15,7 +15,7 @@ public static class PathTracerChecks
             return ProbeTest.Run(s.PathTracer(scene), probes, 300, seed,
                 "sphere of albedo (0.8, 0.5, 0.2) under a sky of 1");
         }),
-        new(Graders.PathTracer, "white box under a white sky: every pixel is 1, after any number of bounces", 5, (s, seed) =>
+        new(Graders.PathTracer, "white box under a white sky: every pixel is 1 (no energy lost or created, any number of bounces)", 5, (s, seed) =>
         {
             Scene scene = GradingScenes.WhiteOpenBox();
             return ProbeTest.Run(s.PathTracer(scene), KernelProbes.AllOne(scene, 12,
