@@ -73,9 +73,10 @@ public static class KernelProbes
             "the 1 / dist^2 of the solid angle is missing: solidAngle = cos(theta_o) * LIGHTAREA / (dist * dist) (slides 19 and 22)",
         };
         if (occluded) messages.Add("shadows are missing: the visibility V(p, p') is never tested (trace a shadow ray with Scene.IsOccluded, slide 22)");
+        if (method2) messages.Add("the light's area is missing: a point uniform on a light has density 1 / LIGHTAREA, so solidAngle = cos(theta_o) * LIGHTAREA / dist^2 (slide 22)");
         var set = new ProbeSet(messages.ToArray())
         {
-            Hint = method2
+            HintWhenTooDark = method2
                 ? "Some light is lost at random: does the shadow ray start at I + EPSILON * L (without the offset it may hit the floor it " +
                     "leaves: self-shadowing) and end at dist - 2 * EPSILON (else it hits the light itself)?"
                 : "Does the hemisphere ray start at I + R * EPSILON, and does it count a light only when it hits its front (Scene.Emittance)?",
@@ -104,8 +105,16 @@ public static class KernelProbes
             if (!hit.Hit || scene.Objects[hit.objIdx].Name != "floor") continue;
             DirectLightIntegral.Terms t = DirectLightIntegral.At(scene, hit.I, hit.N, scene.GetMaterial(hit).albedo, lit.Lights);
             if (t.VisibleFraction > 1e-9 && t.VisibleFraction < 1 - 1e-9) continue;
-            Vector3[] alternatives = occluded ? [t.NoCosI, t.NoCosO, t.NoDistanceSquared, t.NoShadowRay] : [t.NoCosI, t.NoCosO, t.NoDistanceSquared];
-            set.Add(ray, t.Correct, alternatives);
+            var alternatives = new List<Vector3> { t.NoCosI, t.NoCosO, t.NoDistanceSquared };
+            if (occluded) alternatives.Add(t.NoShadowRay);
+            if (method2)
+            {
+                Vector3 noArea = Vector3.Zero;
+                foreach (QuadLight light in lit.Lights)
+                    noArea += DirectLightIntegral.At(scene, hit.I, hit.N, scene.GetMaterial(hit).albedo, [light]).Correct / light.Area;
+                alternatives.Add(noArea);
+            }
+            set.Add(ray, t.Correct, alternatives.ToArray());
         }
         return set;
     }

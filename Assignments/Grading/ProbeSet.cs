@@ -21,6 +21,9 @@ public sealed class ProbeSet
     /// <summary>Said when a test fails and no hypothesis matches: what else commonly goes wrong in this scene.</summary>
     public string? Hint { get; init; }
 
+    /// <summary>Like <see cref="Hint"/>, but said only when the measurements are too dark: the usual ways light gets lost here.</summary>
+    public string? HintWhenTooDark { get; init; }
+
     public int Count => rays.Count;
     public IReadOnlyList<Ray> Rays => rays;
     public IReadOnlyList<Vector3> Expected => expected;

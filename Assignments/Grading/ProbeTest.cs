@@ -78,17 +78,22 @@ public static class ProbeTest
 
     private static string Diagnose(ProbeSet probes, Measurement m, Vector3 scale, Score correct, double bound, Measurement? referenceNoise)
     {
-        (string Message, Score Score)? best = null;
-        foreach ((string message, Func<int, Vector3> value) in probes.Hypotheses())
+        var scored = probes.Hypotheses().Select(h => (h.Message, Score: ScoreOf(probes, m, h.Value, scale, referenceNoise)))
+            .OrderBy(h => h.Score.ChiSquare).ToList();
+        // Some mistakes are indistinguishable in a scene (both cosines are equal under a parallel light): name all that fit.
+        var matching = scored.Where(h => h.Score.ChiSquare <= 3 * bound).Select(h => h.Message).Distinct().ToList();
+        if (matching.Count > 0)
+            return $"The measurements match this mistake: {string.Join(" Or, as likely here: ", matching)}";
+        if (scored.Count > 0 && scored[0].Score.ChiSquare <= 0.1 * correct.ChiSquare)
+            return $"The nearest known mistake: {scored[0].Message}";
+        double measured = 0, expected = 0;
+        for (int i = 0; i < probes.Count; i++)
         {
-            Score s = ScoreOf(probes, m, value, scale, referenceNoise);
-            if (best is null || s.ChiSquare < best.Value.Score.ChiSquare) best = (message, s);
+            expected += RTTools.Luminance(probes.Expected[i]);
+            measured += 0.2126 * m.Mean[3 * i] + 0.7152 * m.Mean[3 * i + 1] + 0.0722 * m.Mean[3 * i + 2];
         }
-        if (best is { } b && b.Score.ChiSquare <= 3 * bound)
-            return $"The measurements match this mistake: {b.Message}";
-        if (best is { } c && c.Score.ChiSquare <= 0.1 * correct.ChiSquare)
-            return $"The nearest known mistake: {c.Message}";
-        return (probes.Hint is null ? "" : probes.Hint + " ") + "It matches none of the usual mistakes exactly; compare your code line by line with the slide's listing.";
+        string hints = string.Join(" ", new[] { probes.Hint, measured < expected ? probes.HintWhenTooDark : null }.Where(h => h is not null));
+        return (hints.Length > 0 ? hints + " " : "") + "It matches none of the usual mistakes exactly; compare your code line by line with the slide's listing.";
     }
 
     private readonly record struct Score(double ChiSquare, int Count, double MaxAbsZ, int Worst);
