@@ -34,8 +34,31 @@ public static class Graders
     public static Check Get(string id) => All.FirstOrDefault(c => c.Id == id)
         ?? throw new KeyNotFoundException($"no check '{id}'; checks: {string.Join(", ", All.Select(c => c.Id))}");
 
-    /// <summary>Runs one check on a submission.</summary>
-    public static CheckResult Run(Check check, Submission submission, uint seed)
+    /// <summary>
+    /// How long one check may take before it fails as "endless": every check takes a few seconds at most, even in a
+    /// Debug build; a submission that loops for ever (a rejection sampler that never accepts, a path that never ends)
+    /// must not hang the grading.
+    /// </summary>
+    public static readonly TimeSpan DefaultTimeLimit = TimeSpan.FromSeconds(60);
+
+    /// <summary>Runs one check on a submission, on its own thread, for at most <paramref name="timeLimit"/> (default <see cref="DefaultTimeLimit"/>).</summary>
+    public static CheckResult Run(Check check, Submission submission, uint seed, TimeSpan? timeLimit = null)
+    {
+        CheckResult? result = null;
+        var worker = new Thread(() => result = RunHere(check, submission, seed), 64 * 1024 * 1024)
+        {
+            IsBackground = true,
+            Name = $"grading {check.Id}",
+        };
+        worker.Start();
+        TimeSpan limit = timeLimit ?? DefaultTimeLimit;
+        if (!worker.Join(limit))
+            return new CheckResult(check, CheckStatus.Failed, 0,
+                $"the code under test ran for more than {limit.TotalSeconds:0} s: an endless loop, or a path that never ends (add a depth limit)?");
+        return result!;
+    }
+
+    private static CheckResult RunHere(Check check, Submission submission, uint seed)
     {
         try
         {

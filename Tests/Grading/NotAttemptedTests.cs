@@ -53,6 +53,30 @@ public sealed class NotAttemptedTests
         Assert.All(report.Results, r => Assert.Contains("IndexOutOfRangeException: index 7", r.Message));
     }
 
+    private static volatile bool stopLooping;
+
+    [Fact]
+    public void An_endless_loop_fails_its_check_instead_of_hanging_the_grading()
+    {
+        stopLooping = false;
+        HemisphereSampler endless = (Vector3 N, ref Rng rng) =>
+        {
+            while (!stopLooping) rng.RandomFloat();
+            return N;
+        };
+        try
+        {
+            Check check = Graders.All.First(c => c.Exercise == Graders.DiffuseReflection);
+            CheckResult result = Graders.Run(check, Submission.Reference with { DiffuseReflection = endless }, 1, TimeSpan.FromSeconds(1));
+            Assert.Equal(CheckStatus.Failed, result.Status);
+            Assert.Contains("endless loop", result.Message);
+        }
+        finally
+        {
+            stopLooping = true;
+        }
+    }
+
     [Fact]
     public void Results_json_has_Gradescope_fields_and_adds_up()
     {
