@@ -39,6 +39,23 @@ public static class FrameRenderer
         uint firstSample = (uint)accumulator.SamplesPerPixel;
         long rays = 0;
         var options = new ParallelOptions { MaxDegreeOfParallelism = settings.MaxThreads, CancellationToken = cancel };
+        try
+        {
+            RenderRows(kernel, accumulator, view, options, settings.Seed, firstSample, spp, firstColumn, endColumn, ref rays);
+        }
+        catch (AggregateException e) when (e.InnerExceptions.Count > 0)
+        {
+            // A kernel's own exception (a student's NotImplementedException) says more than Parallel's wrapper.
+            System.Runtime.ExceptionServices.ExceptionDispatchInfo.Capture(e.InnerExceptions[0]).Throw();
+        }
+        accumulator.CompleteFrame(spp);
+        return rays;
+    }
+
+    private static void RenderRows(IKernel kernel, Accumulator accumulator, CameraView view, ParallelOptions options, uint seed,
+        uint firstSample, int spp, int firstColumn, int endColumn, ref long rays)
+    {
+        long total = 0;
         Parallel.For(0, accumulator.Height, options, () => 0L, (y, _, raysOnThread) =>
         {
             long before = RayCounter.Count;
@@ -47,15 +64,14 @@ public static class FrameRenderer
                 int pixel = y * accumulator.Width + x;
                 for (int s = 0; s < spp; s++)
                 {
-                    var rng = new Rng(settings.Seed, firstSample + (uint)s, (uint)pixel);
+                    var rng = new Rng(seed, firstSample + (uint)s, (uint)pixel);
                     Ray ray = view.Generate(x, y, ref rng);
                     accumulator.Add(pixel, kernel.Sample(ray, ref rng));
                 }
             }
             return raysOnThread + (RayCounter.Count - before);
-        }, raysOnThread => Interlocked.Add(ref rays, raysOnThread));
-        accumulator.CompleteFrame(spp);
-        return rays;
+        }, raysOnThread => Interlocked.Add(ref total, raysOnThread));
+        rays = total;
     }
 
     /// <summary>Renders <paramref name="samplesPerPixel"/> samples per pixel into a new accumulator (tests, the command line).</summary>

@@ -65,8 +65,16 @@ internal static class BenchCommand
         {
             if (ctrlC.Token.IsCancellationRequested) break;
             IKernel kernel = SceneSetup.CreateKernel(name, scene);
-            results.Add(display.Run($"bench {scene.Name} {name}", report =>
-                Measure(kernel, name, size, settings, warmup, measured, threadsUsed, report, ctrlC.Token)));
+            try
+            {
+                results.Add(display.Run($"bench {scene.Name} {name}", report =>
+                    Measure(kernel, name, size, settings, warmup, measured, threadsUsed, report, ctrlC.Token)));
+            }
+            catch (NotImplementedException e) when (all)
+            {
+                // A student kernel still waiting to be written: --all measures the others.
+                context.Error.WriteLine($"{name}: skipped, not written yet ({e.Message})");
+            }
         }
         WriteTable(context, scene.Name, size, threadsUsed, samplesPerFrame, warmup, measured, results);
         return ctrlC.Token.IsCancellationRequested ? ExitCodes.Interrupted : ExitCodes.Ok;

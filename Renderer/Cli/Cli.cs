@@ -78,6 +78,12 @@ public static class Cli
             context.Error.WriteLine("interrupted");
             return ExitCodes.Interrupted;
         }
+        catch (NotImplementedException e)
+        {
+            // A student kernel whose exercise is not written yet: its stub says which exercise.
+            context.Error.WriteLine($"error: not written yet: {e.Message}");
+            return ExitCodes.Unexpected;
+        }
         catch (Exception e)
         {
             context.Error.WriteLine($"error: unexpected {e.GetType().Name}: {e.Message}");

@@ -51,6 +51,6 @@ internal static class WindowCommand
         string fallbackFile = $"{SceneSetup.SceneLabel(sceneName)}-{kernelName}.png";
         int Fallback() => Cli.Guard(context, () => RenderCommand.Execute(context, new RenderRequest(
             sceneName, kernelName, size, SamplesPerPixel: null, Time: null, SamplesPerFrame: 1, seed, Threads: null, Exposure: 1, fallbackFile)));
-        return LiveWindow.Run(new WindowOptions(sceneName, kernel, size.Width, size.Height, seed, Fallback));
+        return LiveWindow.Run(new WindowOptions(sceneName, kernel, size.Width, size.Height, seed, Fallback, HeadlessOutput: fallbackFile));
     }
 }

@@ -68,9 +68,14 @@ public sealed class LiveSessionTests : IDisposable
         session.Step();
         Assert.Equal(1, session.LeftAccumulator.SamplesPerPixel);
         Assert.Equal(KernelRegistry.All[0].Name, session.Stats.Kernel);
-        // A number beyond the registered kernels does nothing.
-        Assert.False(session.HandleKey(Key.Number9));
-        Assert.Equal(KernelRegistry.All[0].Name, session.KernelName);
+        // Keys 1..9 reach the first nine kernels; a number beyond the registered kernels does nothing.
+        Assert.True(session.HandleKey(Key.Number2));
+        Assert.Equal(KernelRegistry.All[1].Name, session.KernelName);
+        if (KernelRegistry.All.Count < 9)
+        {
+            Assert.False(session.HandleKey(Key.Number9));
+            Assert.Equal(KernelRegistry.All[1].Name, session.KernelName);
+        }
     }
 
     [Fact]
