@@ -1,0 +1,179 @@
+using System.Numerics;
+using PathTracing.Acceleration;
+using Xunit;
+
+namespace PathTracing.Tests.Acceleration;
+
+/// <summary>
+/// The BVH's traversal (nearest hit and any hit) against a brute-force loop over every primitive, on
+/// random soups of triangles, quads and spheres. The traversal may visit primitives in any order and
+/// skip whole subtrees, so this is what guards every layout and traversal-order optimisation.
+/// </summary>
+/// <remarks>
+/// Fixed seeds, so a failure reproduces. The brute force uses the same <see cref="Primitive.Intersect"/>,
+/// so the nearest distance should agree to the bit; the tolerance (1e-5 relative) only leaves room for a
+/// traversal that computes the winner's distance another way. When two primitives are hit at the same
+/// distance (a shared edge), either may be reported.
+/// </remarks>
+public class TraversalTests
+{
+    private const float RelativeTolerance = 1e-5f;
+
+    public static TheoryData<int, int> Soups => new()
+    {
+        { 1, 1 },
+        { 2, 3 },
+        { 3, 5 },
+        { 4, 17 },
+        { 5, 64 },
+        { 6, 300 },
+        { 7, 2000 },
+    };
+
+    [Theory]
+    [MemberData(nameof(Soups))]
+    public void NearestHitMatchesBruteForce(int seed, int primitiveCount)
+    {
+        var rng = new Rng((ulong)seed);
+        Primitive[] soup = RandomSoup(ref rng, primitiveCount);
+        var bvh = new Bvh(soup);
+        int rays = RayCount(primitiveCount), hits = 0;
+        for (int r = 0; r < rays; r++)
+        {
+            Ray ray = RandomRay(ref rng, r);
+            Ray expected = ray;
+            BruteForceNearest(bvh.Primitives, ref expected);
+            bool hit = bvh.Intersect(ref ray);
+            Assert.True(hit == (expected.primIdx >= 0), $"seed {seed} ray {r}: BVH hit {hit}, brute force hit {expected.primIdx >= 0}");
+            if (!hit) continue;
+            hits++;
+            Assert.True(MathF.Abs(ray.t - expected.t) <= RelativeTolerance * expected.t,
+                $"seed {seed} ray {r}: BVH t {ray.t} (primitive {ray.primIdx}), brute force t {expected.t} (primitive {expected.primIdx})");
+            if (ray.primIdx != expected.primIdx)
+            {
+                // A tie: the primitive the BVH reports must itself be hit at that distance.
+                float t = bvh.Primitives[ray.primIdx].Intersect(in ray.O, in ray.D, Ray.NoLimit, out _, out _);
+                Assert.True(MathF.Abs(t - expected.t) <= RelativeTolerance * expected.t,
+                    $"seed {seed} ray {r}: BVH reports primitive {ray.primIdx} at {ray.t}, but it is hit at {t}; brute force {expected.primIdx} at {expected.t}");
+            }
+            else
+            {
+                Primitive p = bvh.Primitives[ray.primIdx];
+                p.Intersect(in ray.O, in ray.D, Ray.NoLimit, out float u, out float v);
+                Assert.True(MathF.Abs(ray.u - u) <= 1e-4f && MathF.Abs(ray.v - v) <= 1e-4f,
+                    $"seed {seed} ray {r}: BVH u, v ({ray.u}, {ray.v}), the primitive's ({u}, {v})");
+            }
+        }
+        // Most rays start inside or near the soup, so a soup of 300 or more primitives is hit often.
+        if (primitiveCount >= 300) Assert.True(hits > rays / 10, $"only {hits} of {rays} rays hit: the test would not test much");
+    }
+
+    [Theory]
+    [MemberData(nameof(Soups))]
+    public void IsOccludedMatchesBruteForce(int seed, int primitiveCount)
+    {
+        var rng = new Rng((ulong)seed + 1000);
+        Primitive[] soup = RandomSoup(ref rng, primitiveCount);
+        var bvh = new Bvh(soup);
+        int rays = RayCount(primitiveCount), occluded = 0, clear = 0;
+        for (int r = 0; r < rays; r++)
+        {
+            Ray ray = RandomRay(ref rng, r);
+            // Shadow rays of every length, from very short to unlimited.
+            ray.t = r % 7 == 0 ? Ray.NoLimit : 2f * rng.RandomFloat() * rng.RandomFloat();
+            Ray nearest = ray;
+            BruteForceNearest(bvh.Primitives, ref nearest);
+            bool expected = nearest.primIdx >= 0;
+            // Exactly at the limit, either answer is right.
+            if (expected && nearest.t > ray.t * (1 - RelativeTolerance)) continue;
+            Assert.True(bvh.IsOccluded(ray.O, ray.D, ray.t) == expected,
+                $"seed {seed} ray {r}: IsOccluded {!expected}, brute force nearest hit at {nearest.t} with limit {ray.t}");
+            if (expected) occluded++;
+            else clear++;
+        }
+        if (primitiveCount >= 300) Assert.True(occluded > rays / 20 && clear > rays / 20, $"{occluded} occluded, {clear} clear: too one-sided to test");
+    }
+
+    [Fact]
+    public void EmptyBvhHitsNothing()
+    {
+        var bvh = new Bvh(ReadOnlySpan<Primitive>.Empty);
+        var ray = new Ray(Vector3.Zero, Vector3.UnitX);
+        Assert.False(bvh.Intersect(ref ray));
+        Assert.False(bvh.IsOccluded(Vector3.Zero, Vector3.UnitX, Ray.NoLimit));
+    }
+
+    /// <summary>Fewer rays for the big soups, whose brute force is slow in a debug build: the suite stays within a few seconds.</summary>
+    private static int RayCount(int primitiveCount) => Math.Min(4000, 1_000_000 / primitiveCount);
+
+    private static void BruteForceNearest(Primitive[] primitives, ref Ray ray)
+    {
+        for (int i = 0; i < primitives.Length; i++)
+        {
+            float t = primitives[i].Intersect(in ray.O, in ray.D, ray.t, out float u, out float v);
+            if (t < ray.t)
+            {
+                ray.t = t;
+                ray.primIdx = i;
+                ray.u = u;
+                ray.v = v;
+            }
+        }
+    }
+
+    /// <summary>
+    /// Triangles, quads and spheres in the unit cube, small and large; a quarter of the flat ones lie in
+    /// an axis plane (walls), whose boxes have zero thickness.
+    /// </summary>
+    private static Primitive[] RandomSoup(ref Rng rng, int count)
+    {
+        var soup = new Primitive[count];
+        for (int i = 0; i < count; i++)
+        {
+            Vector3 a = RandomPoint(ref rng);
+            float size = rng.RandomFloat() < 0.1f ? 0.9f : 0.3f;
+            Vector3 e1 = size * (RandomPoint(ref rng) - new Vector3(0.5f)), e2 = size * (RandomPoint(ref rng) - new Vector3(0.5f));
+            if (rng.RandomFloat() < 0.25f)
+            {
+                int axis = rng.NextInt(3);
+                e1 = WithComponent(e1, axis, 0);
+                e2 = WithComponent(e2, axis, 0);
+            }
+            soup[i] = rng.NextInt(3) switch
+            {
+                0 => Primitive.Triangle(a, a + e1, a + e2),
+                1 => Primitive.Quad(a, e1, e2),
+                _ => Primitive.Sphere(a, 0.01f + 0.1f * size * rng.RandomFloat()),
+            };
+        }
+        return soup;
+    }
+
+    /// <summary>Rays from inside and around the unit cube; one in eight along an axis, so some direction components are zero.</summary>
+    private static Ray RandomRay(ref Rng rng, int index)
+    {
+        Vector3 o = 2f * RandomPoint(ref rng) - new Vector3(0.5f);
+        Vector3 d;
+        if (index % 8 == 0)
+        {
+            d = Vector3.Zero;
+            d = WithComponent(d, rng.NextInt(3), rng.RandomFloat() < 0.5f ? -1 : 1);
+        }
+        else
+        {
+            do d = 2f * RandomPoint(ref rng) - Vector3.One;
+            while (d.LengthSquared() is > 1 or < 1e-4f);
+            d = Vector3.Normalize(d);
+        }
+        return new Ray(o, d);
+    }
+
+    private static Vector3 RandomPoint(ref Rng rng) => new(rng.RandomFloat(), rng.RandomFloat(), rng.RandomFloat());
+
+    private static Vector3 WithComponent(Vector3 v, int axis, float value) => axis switch
+    {
+        0 => v with { X = value },
+        1 => v with { Y = value },
+        _ => v with { Z = value },
+    };
+}
