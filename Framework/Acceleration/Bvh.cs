@@ -16,9 +16,10 @@ internal struct BvhNode
 
 /// <summary>
 /// A bounding volume hierarchy over primitives, built top-down with the surface area heuristic
-/// evaluated over binned centroids, and traversed front to back with an explicit stack.
+/// evaluated over binned centroids. The binary tree built here is then collapsed into a 4-wide tree
+/// for traversal (BvhTraversal.cs).
 /// </summary>
-internal sealed class Bvh
+internal sealed partial class Bvh
 {
     private const int Bins = 12;
     private const int MaxLeafSize = 4;
@@ -57,6 +58,7 @@ internal sealed class Bvh
         if (n > 0) Subdivide(0, 0);
         Primitives = new Primitive[n];
         for (int i = 0; i < n; i++) Primitives[i] = primitives[Order[i]];
+        BuildWide();
     }
 
     public int Depth { get; private set; }
@@ -182,103 +184,5 @@ internal sealed class Bvh
     {
         Vector3 e = max - min;
         return e.X * e.Y + e.Y * e.Z + e.Z * e.X;
-    }
-
-    /// <summary>The entry distance of the ray into a node's box, or +infinity when it misses or is past <paramref name="tMax"/>.</summary>
-    /// <remarks>The slab test, in scalar arithmetic for the same reason as <see cref="Primitive.Intersect"/>.</remarks>
-    [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    internal static float IntersectBox(in BvhNode node, in Vector3 O, in Vector3 invD, float tMax)
-    {
-        // MinNative/MaxNative are the processor's min and max; MathF.Min and Max add IEEE NaN and signed-zero
-        // handling that costs three instructions each here. A NaN (a zero direction component on a box face)
-        // drops out of the comparisons either way.
-        float tx1 = (node.Min.X - O.X) * invD.X, tx2 = (node.Max.X - O.X) * invD.X;
-        float near = float.MinNative(tx1, tx2), far = float.MaxNative(tx1, tx2);
-        float ty1 = (node.Min.Y - O.Y) * invD.Y, ty2 = (node.Max.Y - O.Y) * invD.Y;
-        near = float.MaxNative(near, float.MinNative(ty1, ty2));
-        far = float.MinNative(far, float.MaxNative(ty1, ty2));
-        float tz1 = (node.Min.Z - O.Z) * invD.Z, tz2 = (node.Max.Z - O.Z) * invD.Z;
-        near = float.MaxNative(near, float.MinNative(tz1, tz2));
-        far = float.MinNative(far, float.MaxNative(tz1, tz2));
-        near = float.MaxNative(near, 0f);
-        far = float.MinNative(far, tMax);
-        return near <= far ? near : float.PositiveInfinity;
-    }
-
-    /// <summary>Finds the nearest primitive hit nearer than <c>ray.t</c>; sets <c>t</c>, <c>primIdx</c> (leaf order), <c>u</c>, <c>v</c>.</summary>
-    internal bool Intersect(ref Ray ray)
-    {
-        if (Primitives.Length == 0) return false;
-        Vector3 O = ray.O, D = ray.D, invD = Vector3.One / D;
-        Span<int> stack = stackalloc int[StackSize];
-        int sp = 0, nodeIndex = 0;
-        bool hit = false;
-        BvhNode[] nodes = Nodes;
-        Primitive[] prims = Primitives;
-        if (IntersectBox(in nodes[0], in O, in invD, ray.t) == float.PositiveInfinity) return false;
-        while (true)
-        {
-            ref BvhNode node = ref nodes[nodeIndex];
-            if (node.IsLeaf)
-            {
-                for (int i = node.LeftFirst, end = node.LeftFirst + node.Count; i < end; i++)
-                {
-                    float t = prims[i].Intersect(in O, in D, ray.t, out float u, out float v);
-                    if (t < ray.t)
-                    {
-                        ray.t = t;
-                        ray.primIdx = i;
-                        ray.u = u;
-                        ray.v = v;
-                        hit = true;
-                    }
-                }
-                if (sp == 0) return hit;
-                nodeIndex = stack[--sp];
-                continue;
-            }
-            int near = node.LeftFirst, far = near + 1;
-            float dNear = IntersectBox(in nodes[near], in O, in invD, ray.t);
-            float dFar = IntersectBox(in nodes[far], in O, in invD, ray.t);
-            if (dFar < dNear)
-            {
-                (near, far) = (far, near);
-                (dNear, dFar) = (dFar, dNear);
-            }
-            if (dNear == float.PositiveInfinity)
-            {
-                if (sp == 0) return hit;
-                nodeIndex = stack[--sp];
-                continue;
-            }
-            nodeIndex = near;
-            if (dFar != float.PositiveInfinity) stack[sp++] = far;
-        }
-    }
-
-    /// <summary>True when any primitive lies on the ray closer than <paramref name="tMax"/> (early exit: shadow rays).</summary>
-    internal bool IsOccluded(Vector3 O, Vector3 D, float tMax)
-    {
-        if (Primitives.Length == 0) return false;
-        Vector3 invD = Vector3.One / D;
-        Span<int> stack = stackalloc int[StackSize];
-        int sp = 0;
-        stack[sp++] = 0;
-        BvhNode[] nodes = Nodes;
-        Primitive[] prims = Primitives;
-        while (sp > 0)
-        {
-            ref BvhNode node = ref nodes[stack[--sp]];
-            if (IntersectBox(in node, in O, in invD, tMax) == float.PositiveInfinity) continue;
-            if (node.IsLeaf)
-            {
-                for (int i = node.LeftFirst, end = node.LeftFirst + node.Count; i < end; i++)
-                    if (prims[i].Intersect(in O, in D, tMax, out _, out _) < tMax) return true;
-                continue;
-            }
-            stack[sp++] = node.LeftFirst + 1;
-            stack[sp++] = node.LeftFirst;
-        }
-        return false;
     }
 }
