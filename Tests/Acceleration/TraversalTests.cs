@@ -94,6 +94,42 @@ public class TraversalTests
         if (primitiveCount >= 300) Assert.True(occluded > rays / 20 && clear > rays / 20, $"{occluded} occluded, {clear} clear: too one-sided to test");
     }
 
+    /// <summary>
+    /// Rays are traced millions of times a second: any heap allocation per ray would put the garbage
+    /// collector in the render loop. Counted on this thread, after one warm-up pass (the JIT's own allocations).
+    /// </summary>
+    [Theory]
+    [InlineData("cornell")]
+    [InlineData("lecture")]
+    public void TracingAllocatesNothing(string sceneName)
+    {
+        Scene scene = PathTracing.Scenes.SceneLibrary.Load(sceneName).Prepare();
+        var rng = new Rng(99UL);
+        var rays = new Ray[1000];
+        for (int i = 0; i < rays.Length; i++)
+            rays[i] = new Ray(new Vector3(0, 1, 0) + 0.5f * RTTools.UniformSphere(ref rng), RTTools.UniformSphere(ref rng));
+        float sum = Trace(scene, rays);
+        long before = GC.GetAllocatedBytesForCurrentThread();
+        sum += Trace(scene, rays);
+        long allocated = GC.GetAllocatedBytesForCurrentThread() - before;
+        Assert.True(allocated == 0, $"{sceneName}: {allocated} bytes allocated for {rays.Length} rays (sum {sum})");
+    }
+
+    private static float Trace(Scene scene, Ray[] rays)
+    {
+        float sum = 0;
+        foreach (Ray r in rays)
+        {
+            Ray ray = r;
+            scene.Intersect(ref ray);
+            sum += ray.Hit ? ray.t : 0;
+            Ray shadow = r;
+            shadow.t = 0.5f;
+            if (scene.IsOccluded(shadow)) sum += 1;
+        }
+        return sum;
+    }
+
     [Fact]
     public void EmptyBvhHitsNothing()
     {
