@@ -168,6 +168,23 @@ internal sealed partial class Bvh
                         code = children[first + BitOperations.TrailingZeroCount(mask)];
                         continue;
                     }
+                    int a = BitOperations.TrailingZeroCount(mask);
+                    uint rest = mask & (mask - 1);
+                    if ((rest & (rest - 1)) == 0)
+                    {
+                        // Two children entered, the common case: the nearer next, the other waits.
+                        int b = BitOperations.TrailingZeroCount(rest);
+                        float da = near.GetElement(a), db = near.GetElement(b);
+                        if (db < da)
+                        {
+                            (a, b) = (b, a);
+                            (da, db) = (db, da);
+                        }
+                        stack[sp] = children[first + b];
+                        stackNear[sp++] = db;
+                        code = children[first + a];
+                        continue;
+                    }
                     near.CopyTo(laneNear);
                     // Push the entered children sorted so that the nearest is on top, then take it.
                     int bottom = sp;
