@@ -19,9 +19,23 @@ public struct Rng
 
     /// <summary>A stream for one sample: <paramref name="sampleIndex"/> counts samples of this pixel over all frames.</summary>
     public Rng(uint seed, uint sampleIndex, uint pixel)
+        : this(SampleKey(seed, sampleIndex), pixel)
     {
-        ulong key = SplitMix64(((ulong)seed << 32) | sampleIndex);
-        state = SplitMix64(key ^ (pixel * 0x9E3779B97F4A7C15UL));
+    }
+
+    /// <summary>
+    /// The part of a sample's stream start that every pixel shares: a frame renderer computes it once per
+    /// frame instead of once per pixel (<see cref="ForPixel"/>).
+    /// </summary>
+    internal static ulong SampleKey(uint seed, uint sampleIndex) => SplitMix64(((ulong)seed << 32) | sampleIndex);
+
+    /// <summary>The same stream as <c>new Rng(seed, sampleIndex, pixel)</c>, from <see cref="SampleKey"/>(seed, sampleIndex).</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    internal static Rng ForPixel(ulong sampleKey, uint pixel) => new(sampleKey, pixel);
+
+    private Rng(ulong sampleKey, uint pixel)
+    {
+        state = SplitMix64(sampleKey ^ (pixel * 0x9E3779B97F4A7C15UL));
         NextUInt();
     }
 

@@ -38,6 +38,8 @@ public static class FrameRenderer
         int spp = Math.Max(1, settings.SamplesPerFrame);
         uint firstSample = (uint)accumulator.SamplesPerPixel;
         long rays = 0;
+        // The first sample's stream key is the same for every pixel: one SplitMix64 per frame, not per pixel.
+        ulong firstKey = Rng.SampleKey(settings.Seed, firstSample);
         var options = new ParallelOptions { MaxDegreeOfParallelism = settings.MaxThreads, CancellationToken = cancel };
         Parallel.For(0, accumulator.Height, options, () => 0L, (y, _, raysOnThread) =>
         {
@@ -47,7 +49,7 @@ public static class FrameRenderer
                 int pixel = y * accumulator.Width + x;
                 for (int s = 0; s < spp; s++)
                 {
-                    var rng = new Rng(settings.Seed, firstSample + (uint)s, (uint)pixel);
+                    var rng = s == 0 ? Rng.ForPixel(firstKey, (uint)pixel) : new Rng(settings.Seed, firstSample + (uint)s, (uint)pixel);
                     Ray ray = view.Generate(x, y, ref rng);
                     accumulator.Add(pixel, kernel.Sample(ray, ref rng));
                 }
