@@ -55,6 +55,8 @@ public static class FrameRenderer
     private static void RenderRows(IKernel kernel, Accumulator accumulator, CameraView view, ParallelOptions options, uint seed,
         uint firstSample, int spp, int firstColumn, int endColumn, ref long rays)
     {
+        // The first sample's stream key is the same for every pixel: one SplitMix64 per frame, not per pixel.
+        ulong firstKey = Rng.SampleKey(seed, firstSample);
         long total = 0;
         Parallel.For(0, accumulator.Height, options, () => 0L, (y, _, raysOnThread) =>
         {
@@ -64,7 +66,7 @@ public static class FrameRenderer
                 int pixel = y * accumulator.Width + x;
                 for (int s = 0; s < spp; s++)
                 {
-                    var rng = new Rng(seed, firstSample + (uint)s, (uint)pixel);
+                    var rng = s == 0 ? Rng.ForPixel(firstKey, (uint)pixel) : new Rng(seed, firstSample + (uint)s, (uint)pixel);
                     Ray ray = view.Generate(x, y, ref rng);
                     accumulator.Add(pixel, kernel.Sample(ray, ref rng));
                 }
