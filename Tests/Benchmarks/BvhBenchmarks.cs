@@ -5,13 +5,12 @@ using PathTracing.Acceleration;
 namespace PathTracing.Benchmarks;
 
 /// <summary>
-/// The BVH on a procedural mesh of 128,000 triangles (a sphere with randomly displaced vertices): how fast it is
+/// The BVH on a procedural mesh of 128,000 triangles (a sphere with smooth bumps and slightly jittered vertices): how fast it is
 /// built (target: a million triangles per second per core) and how fast it answers incoherent rays, as a path
 /// tracer's diffuse bounces make them (target: five million rays per second per core). Single-threaded, so
 /// the figures are per core: triangles per second = 128,000 / (time of <see cref="Build"/>), rays per second =
 /// 1e9 / (ns per operation of <see cref="DiffuseBounces"/>).
-/// Run: <c>dotnet run -c Release --project Tests/Benchmarks -- --filter '*BvhBenchmarks*' --inProcess</c> (in process: the
-/// default toolchain looks for a project named like the assembly, PathTracing.Benchmarks, and does not find Benchmarks.csproj).
+/// Run: <c>dotnet run -c Release --project Tests/Benchmarks -- --filter '*BvhBenchmarks*'</c>.
 /// </summary>
 [MemoryDiagnoser]
 public class BvhBenchmarks
@@ -33,7 +32,7 @@ public class BvhBenchmarks
         (bounces, shadowRays) = DiffuseRays(triangles, RayCount, seed: 2);
     }
 
-    /// <summary>A sphere of <paramref name="rings"/> by <paramref name="segments"/> quads, two triangles each, every vertex moved in or out by up to 5%.</summary>
+    /// <summary>A sphere of <paramref name="rings"/> by <paramref name="segments"/> quads, two triangles each, with bumps of 5% of the radius and 0.2% of noise.</summary>
     internal static Primitive[] DisplacedSphere(int rings, int segments, uint seed)
     {
         var rng = new Rng(seed);
@@ -44,7 +43,8 @@ public class BvhBenchmarks
             for (int s = 0; s < segments; s++)
             {
                 float phi = 2 * MathF.PI * s / segments;
-                float radius = 1 + 0.05f * (2 * rng.RandomFloat() - 1);
+                // Smooth bumps, as a scanned or modelled surface has, plus a little noise at the scale of a triangle.
+                float radius = 1 + 0.05f * MathF.Sin(6 * theta) * MathF.Cos(5 * phi) + 0.002f * (2 * rng.RandomFloat() - 1);
                 vertices[r * segments + s] = radius * new Vector3(MathF.Sin(theta) * MathF.Cos(phi), MathF.Cos(theta), MathF.Sin(theta) * MathF.Sin(phi));
             }
         }
