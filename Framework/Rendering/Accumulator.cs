@@ -13,7 +13,6 @@ public sealed class Accumulator
 {
     private readonly double[] sum;
     private readonly double[] sumOfSquares;
-    private readonly float[] largest;
     private long invalidSamples;
 
     public Accumulator(int width, int height)
@@ -23,7 +22,6 @@ public sealed class Accumulator
         Height = height;
         sum = new double[3 * width * height];
         sumOfSquares = new double[3 * width * height];
-        largest = new float[3 * width * height];
     }
 
     public int Width { get; }
@@ -48,9 +46,6 @@ public sealed class Accumulator
         sumOfSquares[i] += (double)radiance.X * radiance.X;
         sumOfSquares[i + 1] += (double)radiance.Y * radiance.Y;
         sumOfSquares[i + 2] += (double)radiance.Z * radiance.Z;
-        largest[i] = MathF.Max(largest[i], radiance.X);
-        largest[i + 1] = MathF.Max(largest[i + 1], radiance.Y);
-        largest[i + 2] = MathF.Max(largest[i + 2], radiance.Z);
     }
 
     /// <summary>Marks the end of a frame in which every pixel got <paramref name="samples"/> samples.</summary>
@@ -61,7 +56,6 @@ public sealed class Accumulator
     {
         Array.Clear(sum);
         Array.Clear(sumOfSquares);
-        Array.Clear(largest);
         SamplesPerPixel = 0;
         Interlocked.Exchange(ref invalidSamples, 0);
     }
@@ -99,14 +93,6 @@ public sealed class Accumulator
 
     /// <summary>The per-pixel variance of the mean, per channel.</summary>
     public Image VarianceImage() => Map((x, y) => VarianceOfMean(x, y));
-
-    /// <summary>The largest single sample each pixel has received, per channel: the size of its rarest events.</summary>
-    public Image LargestSampleImage()
-    {
-        var image = new Image(Width, Height);
-        largest.CopyTo(image.Pixels, 0);
-        return image;
-    }
 
     /// <summary>The image's energy: the mean luminance of all pixels' averages.</summary>
     public double MeanRadiance()
