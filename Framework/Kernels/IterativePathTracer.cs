@@ -20,6 +20,7 @@ public class IterativePathTracer(Scene scene) : Kernel(scene)
             if (!ray.Hit) return throughput * Scene.environment;
             Material material = Scene.GetMaterial(ray);
             if (material.isLight) return throughput * Scene.Emittance(ray);
+            if (Scene.MaxDepth >= 0 && depth + 2 > Scene.MaxDepth) return BLACK;
             float survival = MathF.Min(1f, MaxComponent(material.albedo));
             if (rng.RandomFloat() >= survival) return BLACK;
             throughput *= material.albedo / survival;

@@ -12,7 +12,8 @@ namespace PathTracing.Kernels;
 /// Unbiased at any depth: instead of a depth cap, each hit absorbs the path with probability
 /// 1 - albedo (slide 36's particle view; Russian roulette) and a surviving path's weight is divided
 /// by its survival probability. <see cref="MaxDepth"/> only guards against paths trapped for ever
-/// between perfect mirrors or inside glass.
+/// between perfect mirrors or inside glass. A scene may set a shorter <see cref="Scene.MaxDepth"/>
+/// (a Mitsuba file's <c>max_depth</c>); then the image leaves out the longer paths, as Mitsuba's does.
 /// </remarks>
 [Kernel("pathtracer", "Path tracer (slides 31, 37, 38): diffuse, mirrors, glass; recursive", Order = 3)]
 public class PathTracer(Scene scene) : Kernel(scene)
@@ -21,6 +22,10 @@ public class PathTracer(Scene scene) : Kernel(scene)
     public const int MaxDepth = 128;
 
     public override Vector3 Sample(Ray ray, ref Rng rng) => Sample(ray, ref rng, 0);
+
+    /// <summary>True when a path that has bounced <paramref name="depth"/> times may bounce once more under <see cref="Scene.MaxDepth"/>.</summary>
+    /// <remarks>A path with d bounces has d + 1 segments; its next light is found at d + 2.</remarks>
+    protected bool Continues(int depth) => Scene.MaxDepth < 0 || depth + 2 <= Scene.MaxDepth;
 
     protected Vector3 Sample(Ray ray, ref Rng rng, int depth)
     {
@@ -31,7 +36,8 @@ public class PathTracer(Scene scene) : Kernel(scene)
         Material material = Scene.GetMaterial(ray);
         // terminate if we hit a light source
         if (material.isLight) return Scene.Emittance(ray);
-        if (depth >= MaxDepth) return BLACK;
+        // a path may go on only while the next vertex keeps it within the scene's depth (Mitsuba's max_depth)
+        if (depth >= MaxDepth || !Continues(depth)) return BLACK;
         // absorb the particle with probability 1 - albedo (slide 36); survivors carry 1 / survival more
         float survival = MathF.Min(1f, MaxComponent(material.albedo));
         if (rng.RandomFloat() >= survival) return BLACK;

@@ -39,6 +39,13 @@ public sealed class Scene
     public int DefaultSamplesPerPixel { get; set; } = 64;
     /// <summary>The kernel the scene is meant for (a scene file's integrator), or null for the registry's default.</summary>
     public string? DefaultKernel { get; set; }
+    /// <summary>
+    /// The longest path the path tracers follow, counted as Mitsuba's <c>max_depth</c> counts it: 1 shows only
+    /// what emits light, 2 adds direct light, 3 one bounce of indirect light; -1 (the default) is no limit.
+    /// A limit makes the image darker than the full solution (biased), as it does in Mitsuba.
+    /// </summary>
+    public int MaxDepth { get; set; } = -1;
+
     /// <summary>Where the scene came from (a file path or "built in"), for messages.</summary>
     public string Source { get; set; } = "built in";
     /// <summary>Things a scene file asked for that were ignored or approximated (an unknown property, a filter other than box), for the command line to print.</summary>

@@ -86,7 +86,7 @@ public static class MitsubaLoader
                         break;
                     case "integrator":
                         if (haveIntegrator) context.Warn(element, "a second <integrator>; the first one is used");
-                        else scene.DefaultKernel = Integrator(element);
+                        else scene.DefaultKernel = Integrator(element, scene);
                         haveIntegrator = true;
                         break;
                     case "sensor":
@@ -135,14 +135,14 @@ public static class MitsubaLoader
         private static SceneLoadException UnsupportedType(MitsubaContext context, MitsubaPlugin plugin, params string[] supported) =>
             context.Error(plugin.Element, $"<{plugin.Tag} type=\"{MitsubaContext.Shorten(plugin.Type)}\"> is not supported; expected type {string.Join(", ", supported.Select(s => $"\"{s}\""))}");
 
-        private string Integrator(XElement element)
+        private string Integrator(XElement element, Scene scene)
         {
             var plugin = new MitsubaPlugin(context, element);
             if (!Kernels.TryGetValue(plugin.Type, out string? kernel)) Unsupported(context, plugin, [.. Kernels.Keys]);
             plugin.CheckChildren();
             int maxDepth = plugin.Integer("max_depth", -1, -1, int.MaxValue);
-            if (plugin.Type == "path" && maxDepth != -1)
-                context.Warn(element, $"max_depth {maxDepth} is not honoured: the path tracer ends paths by Russian roulette only, as with max_depth -1");
+            // Mitsuba's path length: 1 sees only emitters, 2 adds direct light, -1 is unlimited. The direct integrator has no depth.
+            if (plugin.Type == "path") scene.MaxDepth = maxDepth;
             plugin.WarnUnused();
             return kernel!;
         }

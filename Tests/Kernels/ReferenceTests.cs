@@ -53,6 +53,36 @@ public class ReferenceTests(ITestOutputHelper output)
         Assert.True(result.Agrees, result.ToString());
     }
 
+    /// <summary>
+    /// Mitsuba's max_depth 2 (a camera segment and one bounce to a light) is direct light: the path tracer
+    /// limited to it must match the direct reference, and the unlimited one must not (indirect light adds 28%).
+    /// </summary>
+    [Fact]
+    public void PathTracer_limited_to_max_depth_2_matches_Mitsubas_direct_illumination()
+    {
+        Scene limited = Cornell.Create();
+        limited.MaxDepth = 2;
+        var result = RenderAndCompare(new PathTracer(limited), "cbox-boxes.direct.pfm", 512);
+        Assert.True(result.Agrees, result.ToString());
+        var unlimited = RenderAndCompare(new IterativePathTracer(Cornell.Create()), "cbox-boxes.direct.pfm", 32);
+        Assert.False(unlimited.Agrees, unlimited.ToString());
+    }
+
+    [Fact]
+    public void IterativePathTracer_limited_to_max_depth_3_matches_the_recursive_one()
+    {
+        Scene a = Cornell.Create(), b = Cornell.Create();
+        a.MaxDepth = b.MaxDepth = 3;
+        Accumulator recursive = FrameRenderer.Render(new PathTracer(a), a.Camera, 64, 64, 16, seed: 4);
+        Accumulator iterative = FrameRenderer.Render(new IterativePathTracer(b), b.Camera, 64, 64, 16, seed: 4);
+        // The two spend random numbers in the same order, so the same seed follows the same paths; only the
+        // order of the float multiplications differs.
+        float[] r = recursive.ToImage().Pixels, i = iterative.ToImage().Pixels;
+        for (int k = 0; k < r.Length; k++)
+            Assert.True(MathF.Abs(r[k] - i[k]) <= 1e-4f * MathF.Max(1, MathF.Abs(r[k])), $"value {k}: {r[k]} vs {i[k]}");
+        Assert.True(recursive.MeanRadiance() > 0.05);
+    }
+
     [Fact]
     public void Method1_without_the_cosine_fails_the_same_check()
     {

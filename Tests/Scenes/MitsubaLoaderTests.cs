@@ -46,8 +46,10 @@ public sealed class MitsubaLoaderTests : IDisposable
     {
         Assert.Equal("pathtracer", Load("""<integrator type="path"><integer name="max_depth" value="-1"/></integrator>""").DefaultKernel);
         Assert.Equal("method2", Load("""<integrator type="direct"/>""").DefaultKernel);
+        Assert.Equal(-1, Load("""<integrator type="path"/>""").MaxDepth);
         Scene limited = Load("""<integrator type="path"><integer name="max_depth" value="5"/></integrator>""");
-        Assert.Contains(limited.Warnings, w => w.Contains("max_depth 5"));
+        Assert.Equal(5, limited.MaxDepth);
+        Assert.DoesNotContain(limited.Warnings, w => w.Contains("max_depth"));
         Fails("""<integrator type="volpath"/>""", 2, "<integrator type=\"volpath\"> is not supported");
     }
 
