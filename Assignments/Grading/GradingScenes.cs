@@ -127,16 +127,7 @@ public static class GradingScenes
     }
 
     /// <summary>A tinted mirror sphere under a white sky: it reflects only sky, so it converges to the tint.</summary>
-    public static Scene MirrorSphereUnderSky()
-    {
-        var scene = new Scene("mirror sphere under the sky")
-        {
-            Camera = new Camera(new Vector3(0, 0, 5), Vector3.Zero, Vector3.UnitY, 30),
-            environment = Vector3.One,
-        };
-        scene.Add(new Sphere(Vector3.Zero, 1), Material.Mirror(MirrorTint), "mirror sphere");
-        return scene;
-    }
+    public static Scene MirrorSphereUnderSky() => SphereUnderSky("mirror", Material.Mirror(MirrorTint));
 
     /// <summary>The probability that the half mirror reflects as a mirror (slide 37: "only half reflective").</summary>
     public const float HalfMirrorReflectivity = 0.5f;
@@ -180,14 +171,17 @@ public static class GradingScenes
     }
 
     /// <summary>A clear glass sphere under a white sky: glass absorbs nothing, so every pixel converges to 1.</summary>
-    public static Scene GlassSphereUnderSky()
+    public static Scene GlassSphereUnderSky() => SphereUnderSky("glass", Material.Glass(GlassIor));
+
+    /// <summary>A unit sphere of <paramref name="material"/> under a sky of radiance 1, seen from 5 units away.</summary>
+    private static Scene SphereUnderSky(string kind, Material material)
     {
-        var scene = new Scene("glass sphere under the sky")
+        var scene = new Scene($"{kind} sphere under the sky")
         {
             Camera = new Camera(new Vector3(0, 0, 5), Vector3.Zero, Vector3.UnitY, 30),
             environment = Vector3.One,
         };
-        scene.Add(new Sphere(Vector3.Zero, 1), Material.Glass(GlassIor), "glass sphere");
+        scene.Add(new Sphere(Vector3.Zero, 1), material, $"{kind} sphere");
         return scene;
     }
 

@@ -95,14 +95,7 @@ public sealed class Accumulator
     public Image VarianceImage() => Map((x, y) => VarianceOfMean(x, y));
 
     /// <summary>The image's energy: the mean luminance of all pixels' averages.</summary>
-    public double MeanRadiance()
-    {
-        if (SamplesPerPixel == 0) return 0;
-        double total = 0;
-        for (int i = 0; i < sum.Length; i += 3)
-            total += 0.2126 * sum[i] + 0.7152 * sum[i + 1] + 0.0722 * sum[i + 2];
-        return total / SamplesPerPixel / (Width * Height);
-    }
+    public double MeanRadiance() => MeanRadiance(0, Width);
 
     /// <summary>
     /// The energy of columns [<paramref name="firstColumn"/>, <paramref name="endColumn"/>) alone: the

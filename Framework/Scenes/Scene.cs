@@ -117,9 +117,7 @@ public sealed class Scene
         int planeHit = -1;
         for (int i = 0; i < planes.Length; i++)
         {
-            float denom = Vector3.Dot(planes[i].N, ray.D);
-            if (denom == 0) continue;
-            float t = -(Vector3.Dot(planes[i].N, ray.O) + planes[i].d) / denom;
+            float t = PlaneDistance(i, in ray);
             if (t > 0 && t < ray.t)
             {
                 ray.t = t;
@@ -164,13 +162,16 @@ public sealed class Scene
         RayCounter.Count++;
         for (int i = 0; i < planes.Length; i++)
         {
-            float denom = Vector3.Dot(planes[i].N, ray.D);
-            if (denom == 0) continue;
-            float t = -(Vector3.Dot(planes[i].N, ray.O) + planes[i].d) / denom;
+            float t = PlaneDistance(i, in ray);
             if (t > 0 && t < ray.t) return true;
         }
         return bvh.IsOccluded(ray.O, ray.D, ray.t);
     }
+
+    /// <summary>Distance along the ray to infinite plane <paramref name="i"/>; NaN or infinite when the ray runs parallel to it.</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private float PlaneDistance(int i, in Ray ray) =>
+        -(Vector3.Dot(planes[i].N, ray.O) + planes[i].d) / Vector3.Dot(planes[i].N, ray.D);
 
     /// <summary>The material of the object a ray hit (the ray must have hit something).</summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]

@@ -51,6 +51,29 @@ public class SceneTests
     }
 
     [Fact]
+    public void An_infinite_plane_is_hit_from_either_side_and_missed_by_parallel_rays()
+    {
+        var scene = new Scene("plane");
+        int floor = scene.Add(new Plane(Vector3.UnitY, 1), Material.Diffuse(new Vector3(0.5f)));
+        scene.Prepare();
+        var down = new Ray(new Vector3(3, 2, -7), -Vector3.UnitY);
+        scene.Intersect(ref down);
+        Assert.Equal(floor, down.objIdx);
+        Assert.Equal(3f, down.t, 5);
+        Assert.False(down.backFacing);
+        var up = new Ray(new Vector3(0, -4, 0), Vector3.UnitY);
+        scene.Intersect(ref up);
+        Assert.True(up.backFacing);
+        Assert.Equal(3f, up.t, 5);
+        var parallel = new Ray(new Vector3(0, 2, 0), Vector3.UnitX);
+        scene.Intersect(ref parallel);
+        Assert.Equal(-1, parallel.objIdx);
+        Assert.True(scene.IsOccluded(new Ray(new Vector3(0, 2, 0), -Vector3.UnitY, 3.5f)));
+        Assert.False(scene.IsOccluded(new Ray(new Vector3(0, 2, 0), -Vector3.UnitY, 2.5f)));
+        Assert.False(scene.IsOccluded(parallel with { t = 100 }));
+    }
+
+    [Fact]
     public void A_light_emits_only_from_its_front()
     {
         Scene scene = SphereAndLight(out _, out int light);
