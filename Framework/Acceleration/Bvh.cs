@@ -16,10 +16,10 @@ internal struct BvhNode
 
 /// <summary>
 /// A bounding volume hierarchy over primitives, built top-down with the surface area heuristic
-/// evaluated over binned centroids. The binary tree built here is then collapsed into a 4-wide tree
+/// evaluated over binned centroids, pricing a leaf by the four-lane packets it fills. The binary tree built here is then collapsed into an 8-wide tree
 /// for traversal (BvhTraversal.cs).
 /// </summary>
-internal sealed partial class Bvh
+internal sealed unsafe partial class Bvh
 {
     private const int Bins = 12;
     private const int MaxLeafSize = 4;
@@ -88,7 +88,7 @@ internal sealed partial class Bvh
         Depth = Math.Max(Depth, depth);
         ref BvhNode node = ref Nodes[nodeIndex];
         if (node.Count <= 1 || depth >= StackSize - 2) return;
-        float leafCost = IntersectionCost * node.Count;
+        float leafCost = IntersectionCost * Packets(node.Count);
         Split split = FindBestSplit(in node, centroidMin, centroidMax);
         if (split.Axis < 0 || (split.Cost >= leafCost && node.Count <= MaxLeafSize)) return;
 
@@ -212,7 +212,7 @@ internal sealed partial class Bvh
                 lMin = Vector3.Min(lMin, binMin[o + b]);
                 lMax = Vector3.Max(lMax, binMax[o + b]);
                 if (lSum == 0 || rightCount[b] == 0) continue;
-                float cost = TraversalCost + IntersectionCost * (lSum * HalfArea(lMin, lMax) + rightCount[b] * rightArea[b]) / parentArea;
+                float cost = TraversalCost + IntersectionCost * (Packets(lSum) * HalfArea(lMin, lMax) + Packets(rightCount[b]) * rightArea[b]) / parentArea;
                 if (cost < best.Cost)
                 {
                     best.Cost = cost;
@@ -238,6 +238,9 @@ internal sealed partial class Bvh
         }
         return best;
     }
+
+    /// <summary>How many four-lane packets <paramref name="count"/> primitives fill: a leaf costs one SIMD test per packet, not one per primitive.</summary>
+    private static int Packets(int count) => (count + 3) >> 2;
 
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     private static float Component(Vector3 v, int axis) => axis == 0 ? v.X : axis == 1 ? v.Y : v.Z;

@@ -1,53 +1,109 @@
 using System.Numerics;
 using System.Runtime.CompilerServices;
+using System.Runtime.InteropServices;
 using System.Runtime.Intrinsics;
 
 namespace PathTracing.Acceleration;
 
 /// <summary>
-/// A node of the 4-wide BVH the binary one is collapsed into: the boxes of up to four children side by
-/// side, one Vector128 lane per child, so one slab test covers all four. An unused lane's box is
-/// +infinity on every side, which no ray enters.
+/// A node of the 8-wide BVH the binary one is collapsed into: the boxes of up to eight children side by
+/// side, one Vector256 lane per child, so one slab test covers all eight, and the children themselves.
+/// 256 bytes, stored 128-byte aligned: four cache lines, fetched in two aligned pairs.
 /// </summary>
+[StructLayout(LayoutKind.Sequential, Size = 256)]
 internal struct WideNode
 {
-    public Vector128<float> MinX, MinY, MinZ, MaxX, MaxY, MaxZ;
+    public const int Width = 8;
+
+    public Vector256<float> MinX, MinY, MinZ, MaxX, MaxY, MaxZ;
+    /// <summary>
+    /// Lane by lane: a wide node's index (&gt;= 0), or the bitwise complement of the first
+    /// <see cref="PrimitivePacket"/> of a leaf (&lt; 0). An unused lane's box is +infinity on every side,
+    /// which no ray enters, so its child is never read.
+    /// </summary>
+    public Vector256<int> Children;
+    /// <summary>A bit per lane whose child is a leaf, so a ray tests the leaves it enters here at once and stacks only inner nodes.</summary>
+    public uint LeafMask;
+    /// <summary>A bit per lane that holds a child: a ray with a NaN in it enters no unused lane, whatever its boxes say.</summary>
+    public uint ChildMask;
 }
 
-internal sealed partial class Bvh
+/// <summary>
+/// Up to four primitives of a leaf side by side, one per lane, so one SIMD test covers all four:
+/// <see cref="Primitive"/>'s layout turned on its side. A flat packet holds triangles and quads, corner A
+/// and edges E1, E2, tested by Moeller-Trumbore; an unused lane has zero edges, which the test rejects
+/// (zero determinant). A sphere packet (<see cref="Spheres"/>) holds centres in A and squared radii in
+/// E1X; an unused lane has radius squared -1, which no ray meets. 160 bytes.
+/// </summary>
+internal struct PrimitivePacket
+{
+    public Vector128<float> AX, AY, AZ, E1X, E1Y, E1Z, E2X, E2Y, E2Z;
+    /// <summary>The leaf-order index of lane 0's primitive (lane i holds <c>First + i</c>).</summary>
+    public int First;
+    /// <summary>Bits 0-3: lanes holding a quad (tested with v &lt;= 1, not u + v &lt;= 1); <see cref="Spheres"/>; <see cref="MoreFollows"/>.</summary>
+    public int Flags;
+    private long padding;
+
+    /// <summary>Set on a packet of spheres.</summary>
+    public const int Spheres = 1 << 4;
+    /// <summary>Set when the leaf goes on in the next packet (only leaves of more than four primitives, which only degenerate input makes).</summary>
+    public const int MoreFollows = 1 << 8;
+}
+
+internal sealed unsafe partial class Bvh
 {
     /// <summary>
     /// Deep enough for any wide tree collapsed from a binary tree of depth at most <see cref="StackSize"/>:
-    /// each level leaves at most three siblings on the stack.
+    /// each level leaves at most seven siblings on the stack.
     /// </summary>
-    private const int WideStackSize = 3 * StackSize + 4;
+    private const int WideStackSize = (WideNode.Width - 1) * StackSize + WideNode.Width;
 
-    /// <summary>The 4-wide tree, root first.</summary>
-    private WideNode[] wideNodes = [];
-    /// <summary>
-    /// Four per wide node, lane by lane: a wide node's index (&gt;= 0), or the bitwise complement of the
-    /// binary leaf node whose primitives the lane holds (&lt; 0); unused lanes point at nothing and are never read.
-    /// </summary>
-    private int[] wideChildren = [];
+    // The 8-wide tree (root first) and the leaves' packets, in arrays the garbage collector never moves
+    // (the pinned object heap), read through pointers aligned to the cache line. The arrays are kept
+    // only so that the memory lives as long as this BVH.
+    private byte[] wideMemory = [], packetMemory = [];
+    private WideNode* wideNodes;
+    private PrimitivePacket* packets;
+    private int packetCount;
+    public static long StatNodes, StatPackets;
+
+    /// <summary>Number of 8-wide nodes.</summary>
+    internal int WideNodeCount { get; private set; }
+
+    /// <summary>Number of primitive packets in the leaves.</summary>
+    internal int PacketCount => packetCount;
 
     /// <summary>
     /// Collapses the binary tree: a wide node takes a binary node's two children and keeps opening the
-    /// child with the largest surface (the one a ray is likeliest to enter) until it has four. A ray
-    /// then tests four boxes with one slab test instead of two with two (the cost of the binary tree was
-    /// 8.5 box tests per ray on cornell, most of them one at a time).
+    /// child with the largest surface (the one a ray is likeliest to enter) until it has eight. A ray
+    /// then tests eight boxes with one slab test instead of two with two. Each binary leaf becomes one
+    /// packet (or a run of them), laid out in the order the collapse meets them.
     /// </summary>
     private void BuildWide()
     {
         var nodes = new List<WideNode>();
-        var children = new List<int>();
-        if (Primitives.Length > 0) AddWide(0, nodes, children);
-        wideNodes = nodes.ToArray();
-        wideChildren = children.ToArray();
+        var packetList = new List<PrimitivePacket>();
+        if (Primitives.Length > 0) AddWide(0, nodes, packetList);
+        WideNodeCount = nodes.Count;
+        packetCount = packetList.Count;
+        wideNodes = Pin(CollectionsMarshal.AsSpan(nodes), out wideMemory);
+        packets = Pin(CollectionsMarshal.AsSpan(packetList), out packetMemory);
     }
 
-    private int AddWide(int binaryIndex, List<WideNode> nodes, List<int> children)
+    /// <summary>Copies <paramref name="items"/> into pinned memory aligned to 128 bytes.</summary>
+    private static T* Pin<T>(ReadOnlySpan<T> items, out byte[] memory) where T : unmanaged
     {
-        Span<int> open = stackalloc int[4];
+        const int Alignment = 128;
+        memory = GC.AllocateUninitializedArray<byte>(items.Length * sizeof(T) + Alignment, pinned: true);
+        nuint start = (nuint)Unsafe.AsPointer(ref MemoryMarshal.GetArrayDataReference(memory));
+        T* aligned = (T*)((start + Alignment - 1) & ~(nuint)(Alignment - 1));
+        items.CopyTo(new Span<T>(aligned, items.Length));
+        return aligned;
+    }
+
+    private int AddWide(int binaryIndex, List<WideNode> nodes, List<PrimitivePacket> packetList)
+    {
+        Span<int> open = stackalloc int[WideNode.Width];
         int count = 0;
         if (Nodes[binaryIndex].IsLeaf) open[count++] = binaryIndex;
         else
@@ -55,7 +111,7 @@ internal sealed partial class Bvh
             open[count++] = Nodes[binaryIndex].LeftFirst;
             open[count++] = Nodes[binaryIndex].LeftFirst + 1;
         }
-        while (count < 4)
+        while (count < WideNode.Width)
         {
             int best = -1;
             float bestArea = float.NegativeInfinity;
@@ -77,116 +133,231 @@ internal sealed partial class Bvh
         }
         int index = nodes.Count;
         nodes.Add(default);
-        children.AddRange([0, 0, 0, 0]);
-        Span<float> minX = stackalloc float[4], minY = stackalloc float[4], minZ = stackalloc float[4];
-        Span<float> maxX = stackalloc float[4], maxY = stackalloc float[4], maxZ = stackalloc float[4];
-        minX.Fill(float.PositiveInfinity);
-        minY.Fill(float.PositiveInfinity);
-        minZ.Fill(float.PositiveInfinity);
-        maxX.Fill(float.PositiveInfinity);
-        maxY.Fill(float.PositiveInfinity);
-        maxZ.Fill(float.PositiveInfinity);
+        WideNode node = default;
+        const int W = WideNode.Width;
+        float* box = (float*)&node;
+        for (int i = 0; i < 6 * W; i++) box[i] = float.PositiveInfinity;
         for (int i = 0; i < count; i++)
         {
             ref BvhNode c = ref Nodes[open[i]];
-            (minX[i], minY[i], minZ[i]) = (c.Min.X, c.Min.Y, c.Min.Z);
-            (maxX[i], maxY[i], maxZ[i]) = (c.Max.X, c.Max.Y, c.Max.Z);
+            // One float step outward on every side, so that a ray lying exactly in a face of the true box is
+            // strictly inside this one. Along an axis the ray does not move (1 / D infinite) its slab is then
+            // (-infinity, infinity), where the true face would give 0 * infinity = NaN and, on a min face, a miss.
+            (box[i], box[W + i], box[2 * W + i]) = (MathF.BitDecrement(c.Min.X), MathF.BitDecrement(c.Min.Y), MathF.BitDecrement(c.Min.Z));
+            (box[3 * W + i], box[4 * W + i], box[5 * W + i]) = (MathF.BitIncrement(c.Max.X), MathF.BitIncrement(c.Max.Y), MathF.BitIncrement(c.Max.Z));
         }
-        nodes[index] = new WideNode
-        {
-            MinX = Vector128.Create((ReadOnlySpan<float>)minX),
-            MinY = Vector128.Create((ReadOnlySpan<float>)minY),
-            MinZ = Vector128.Create((ReadOnlySpan<float>)minZ),
-            MaxX = Vector128.Create((ReadOnlySpan<float>)maxX),
-            MaxY = Vector128.Create((ReadOnlySpan<float>)maxY),
-            MaxZ = Vector128.Create((ReadOnlySpan<float>)maxZ),
-        };
+        int* children = (int*)&node.Children;
         for (int i = 0; i < count; i++)
-            children[4 * index + i] = Nodes[open[i]].IsLeaf ? ~open[i] : AddWide(open[i], nodes, children);
+        {
+            if (Nodes[open[i]].IsLeaf)
+            {
+                children[i] = ~AddPackets(in Nodes[open[i]], packetList);
+                node.LeafMask |= 1u << i;
+            }
+            else children[i] = AddWide(open[i], nodes, packetList);
+            node.ChildMask |= 1u << i;
+        }
+        nodes[index] = node;
         return index;
     }
 
     /// <summary>
-    /// The slab test of a ray against a wide node's four boxes: a bit per lane whose box the ray enters
+    /// Turns a binary leaf into packets of four, flat primitives first and spheres after them (reordering
+    /// the leaf's primitives so), and returns the first packet.
+    /// </summary>
+    private int AddPackets(in BvhNode leaf, List<PrimitivePacket> packetList)
+    {
+        int first = packetList.Count, end = leaf.LeftFirst + leaf.Count;
+        // Spheres to the end of the leaf, keeping each kind's order.
+        int flat = leaf.LeftFirst;
+        for (int i = leaf.LeftFirst; i < end; i++)
+        {
+            if (Primitives[i].Kind == PrimitiveKind.Sphere) continue;
+            Primitive p = Primitives[i];
+            int o = Order[i];
+            for (int j = i; j > flat; j--)
+            {
+                Primitives[j] = Primitives[j - 1];
+                Order[j] = Order[j - 1];
+            }
+            Primitives[flat] = p;
+            Order[flat++] = o;
+        }
+        for (int start = leaf.LeftFirst; start < end;)
+        {
+            bool spheres = start >= flat;
+            int stop = Math.Min(start + 4, spheres ? end : flat);
+            PrimitivePacket packet = default;
+            float* lanes = (float*)&packet;
+            packet.First = start;
+            if (spheres)
+            {
+                packet.Flags = PrimitivePacket.Spheres;
+                for (int lane = 0; lane < 4; lane++) lanes[12 + lane] = -1;
+            }
+            for (int lane = 0; lane < stop - start; lane++)
+            {
+                ref Primitive p = ref Primitives[start + lane];
+                (lanes[lane], lanes[4 + lane], lanes[8 + lane]) = (p.A.X, p.A.Y, p.A.Z);
+                if (spheres)
+                {
+                    lanes[12 + lane] = p.RadiusSquared;
+                    continue;
+                }
+                if (p.Kind == PrimitiveKind.Quad) packet.Flags |= 1 << lane;
+                (lanes[12 + lane], lanes[16 + lane], lanes[20 + lane]) = (p.E1.X, p.E1.Y, p.E1.Z);
+                (lanes[24 + lane], lanes[28 + lane], lanes[32 + lane]) = (p.E2.X, p.E2.Y, p.E2.Z);
+            }
+            if (stop < end) packet.Flags |= PrimitivePacket.MoreFollows;
+            packetList.Add(packet);
+            start = stop;
+        }
+        return first;
+    }
+
+    /// <summary>
+    /// The slab test of a ray against a wide node's eight boxes: a bit per lane whose box the ray enters
     /// before <paramref name="tMax"/>, and the entry distances.
     /// </summary>
     /// <remarks>
-    /// Vector128 arithmetic, which is fast here (unlike System.Numerics' 12-byte Vector3, see
+    /// Vector256 arithmetic, which is fast here (unlike System.Numerics' 12-byte Vector3, see
     /// <see cref="Primitive.Intersect"/>). MinNative/MaxNative are the processor's min and max; IEEE
-    /// min and max add NaN and signed-zero handling. A NaN (a zero direction component on a box face)
-    /// drops out of the comparisons either way.
+    /// min and max add NaN and signed-zero handling. A NaN (0 * infinity) arises only for a ray that does not
+    /// move along an axis and lies exactly on a face of a node's widened box (see <see cref="AddWide"/>): such a
+    /// ray is outside the true box and cannot hit what is in it, so whether it enters does not matter.
     /// </remarks>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    private static uint IntersectBoxes(in WideNode node, Vector128<float> ox, Vector128<float> oy, Vector128<float> oz,
-        Vector128<float> idx, Vector128<float> idy, Vector128<float> idz, float tMax, out Vector128<float> near)
+    private static uint IntersectBoxes(WideNode* node, in RayLanes r, float tMax, out Vector256<float> near)
     {
-        Vector128<float> tx1 = (node.MinX - ox) * idx, tx2 = (node.MaxX - ox) * idx;
-        Vector128<float> n = Vector128.MinNative(tx1, tx2), f = Vector128.MaxNative(tx1, tx2);
-        Vector128<float> ty1 = (node.MinY - oy) * idy, ty2 = (node.MaxY - oy) * idy;
-        n = Vector128.MaxNative(n, Vector128.MinNative(ty1, ty2));
-        f = Vector128.MinNative(f, Vector128.MaxNative(ty1, ty2));
-        Vector128<float> tz1 = (node.MinZ - oz) * idz, tz2 = (node.MaxZ - oz) * idz;
-        n = Vector128.MaxNative(n, Vector128.MinNative(tz1, tz2));
-        f = Vector128.MinNative(f, Vector128.MaxNative(tz1, tz2));
-        n = Vector128.MaxNative(n, Vector128<float>.Zero);
-        f = Vector128.MinNative(f, Vector128.Create(tMax));
+        // (p - O) / D as a subtraction and then a product: a ray that lies in a box's face gets exactly 0
+        // there, and enters the box. (A fused p * (1 / D) - O / D rounds O / D first and can miss it.)
+        Vector256<float> tx1 = (node->MinX - r.OX8) * r.IDX8, tx2 = (node->MaxX - r.OX8) * r.IDX8;
+        Vector256<float> n = Vector256.MinNative(tx1, tx2), f = Vector256.MaxNative(tx1, tx2);
+        Vector256<float> ty1 = (node->MinY - r.OY8) * r.IDY8, ty2 = (node->MaxY - r.OY8) * r.IDY8;
+        n = Vector256.MaxNative(n, Vector256.MinNative(ty1, ty2));
+        f = Vector256.MinNative(f, Vector256.MaxNative(ty1, ty2));
+        Vector256<float> tz1 = (node->MinZ - r.OZ8) * r.IDZ8, tz2 = (node->MaxZ - r.OZ8) * r.IDZ8;
+        n = Vector256.MaxNative(n, Vector256.MinNative(tz1, tz2));
+        f = Vector256.MinNative(f, Vector256.MaxNative(tz1, tz2));
+        n = Vector256.MaxNative(n, Vector256<float>.Zero);
+        f = Vector256.MinNative(f, Vector256.Create(tMax));
         near = n;
-        return Vector128.LessThanOrEqual(n, f).ExtractMostSignificantBits();
+        return Vector256.LessThanOrEqual(n, f).ExtractMostSignificantBits() & node->ChildMask;
+    }
+
+    /// <summary>A ray's origin, direction and inverse direction, each broadcast to four lanes (packets) and eight (nodes).</summary>
+    private readonly struct RayLanes
+    {
+        public readonly Vector128<float> OX, OY, OZ, DX, DY, DZ;
+        public readonly Vector256<float> OX8, OY8, OZ8, IDX8, IDY8, IDZ8;
+
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        public RayLanes(Vector3 O, Vector3 D)
+        {
+            (OX, OY, OZ) = (Vector128.Create(O.X), Vector128.Create(O.Y), Vector128.Create(O.Z));
+            (DX, DY, DZ) = (Vector128.Create(D.X), Vector128.Create(D.Y), Vector128.Create(D.Z));
+            float idx = 1f / D.X, idy = 1f / D.Y, idz = 1f / D.Z;
+            (IDX8, IDY8, IDZ8) = (Vector256.Create(idx), Vector256.Create(idy), Vector256.Create(idz));
+            (OX8, OY8, OZ8) = (Vector256.Create(O.X), Vector256.Create(O.Y), Vector256.Create(O.Z));
+        }
+    }
+
+    /// <summary>
+    /// Moeller-Trumbore on a packet's four lanes at once, with exactly <see cref="Primitive.Intersect"/>'s
+    /// arithmetic and comparisons lane by lane (so both give the same bits): each lane's distance if it is hit
+    /// nearer than <paramref name="tMax"/>, else +infinity. Unused lanes come out +infinity.
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static Vector128<float> IntersectPacket(PrimitivePacket* p, in RayLanes r, float tMax, out Vector128<float> u, out Vector128<float> v)
+    {
+        Vector128<float> e2x = p->E2X, e2y = p->E2Y, e2z = p->E2Z, e1x = p->E1X, e1y = p->E1Y, e1z = p->E1Z;
+        Vector128<float> px = r.DY * e2z - r.DZ * e2y, py = r.DZ * e2x - r.DX * e2z, pz = r.DX * e2y - r.DY * e2x;
+        Vector128<float> det = e1x * px + e1y * py + e1z * pz;
+        Vector128<float> inv = Vector128<float>.One / det;
+        Vector128<float> tx = r.OX - p->AX, ty = r.OY - p->AY, tz = r.OZ - p->AZ;
+        u = (tx * px + ty * py + tz * pz) * inv;
+        Vector128<float> qx = ty * e1z - tz * e1y, qy = tz * e1x - tx * e1z, qz = tx * e1y - ty * e1x;
+        v = (r.DX * qx + r.DY * qy + r.DZ * qz) * inv;
+        Vector128<float> t = (e2x * qx + e2y * qy + e2z * qz) * inv;
+        // Quads bound v by 1, triangles u + v by 1.
+        Vector128<int> quad = Vector128.Equals(Vector128.Create(p->Flags) & Vector128.Create(1, 2, 4, 8), Vector128.Create(1, 2, 4, 8));
+        Vector128<float> w = Vector128.ConditionalSelect(quad.AsSingle(), v, u + v);
+        Vector128<float> one = Vector128<float>.One, zero = Vector128<float>.Zero;
+        Vector128<float> hit = Vector128.GreaterThanOrEqual(Vector128.Abs(det), Vector128.Create(1e-12f))
+            & Vector128.GreaterThanOrEqual(u, zero) & Vector128.LessThanOrEqual(u, one)
+            & Vector128.GreaterThanOrEqual(v, zero) & Vector128.LessThanOrEqual(w, one)
+            & Vector128.GreaterThan(t, zero) & Vector128.LessThan(t, Vector128.Create(tMax));
+        return Vector128.ConditionalSelect(hit, t, Vector128.Create(float.PositiveInfinity));
+    }
+
+    /// <summary>
+    /// The sphere test on a sphere packet's four lanes, with exactly <see cref="Primitive"/>'s sphere
+    /// arithmetic lane by lane: each lane's distance if it is hit nearer than <paramref name="tMax"/>, else +infinity.
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static Vector128<float> IntersectSpherePacket(PrimitivePacket* p, in RayLanes r, float tMax)
+    {
+        Vector128<float> ox = p->AX - r.OX, oy = p->AY - r.OY, oz = p->AZ - r.OZ;
+        Vector128<float> b = ox * r.DX + oy * r.DY + oz * r.DZ;
+        Vector128<float> qx = ox - b * r.DX, qy = oy - b * r.DY, qz = oz - b * r.DZ;
+        Vector128<float> h = p->E1X - (qx * qx + qy * qy + qz * qz);
+        Vector128<float> meets = Vector128.GreaterThanOrEqual(h, Vector128<float>.Zero);
+        h = Vector128.Sqrt(h);
+        Vector128<float> zero = Vector128<float>.Zero, limit = Vector128.Create(tMax);
+        Vector128<float> near = b - h, far = b + h;
+        Vector128<float> nearHit = Vector128.GreaterThan(near, zero) & Vector128.LessThan(near, limit);
+        Vector128<float> farHit = Vector128.GreaterThan(far, zero) & Vector128.LessThan(far, limit);
+        Vector128<float> t = Vector128.ConditionalSelect(nearHit, near, Vector128.ConditionalSelect(farHit, far, Vector128.Create(float.PositiveInfinity)));
+        return Vector128.ConditionalSelect(meets, t, Vector128.Create(float.PositiveInfinity));
     }
 
     /// <summary>Finds the nearest primitive hit nearer than <c>ray.t</c>; sets <c>t</c>, <c>primIdx</c> (leaf order), <c>u</c>, <c>v</c>.</summary>
     /// <remarks>
-    /// Front to back: of the children a ray enters, the nearest is visited next and the others wait on
-    /// the stack with their entry distance, to be skipped if a hit nearer than that has been found by then.
+    /// At each node, the leaves the ray enters are tested at once. The nearest hit is kept lane by lane
+    /// (<see cref="Hit"/>) and merged with blends, not branches, so no test waits on the outcome of the one
+    /// before and the processor overlaps them. Of the inner nodes the ray enters, the nearest is visited next
+    /// and the others wait on the stack with their entry distance, to be skipped if a hit nearer than that
+    /// has been found by then.
     /// </remarks>
     internal bool Intersect(ref Ray ray)
     {
-        if (Primitives.Length == 0) return false;
-        Vector3 O = ray.O, D = ray.D;
-        Vector128<float> ox = Vector128.Create(O.X), oy = Vector128.Create(O.Y), oz = Vector128.Create(O.Z);
-        Vector128<float> idx = Vector128.Create(1f / D.X), idy = Vector128.Create(1f / D.Y), idz = Vector128.Create(1f / D.Z);
+        if (packetCount == 0) return false;
+        var lanes = new RayLanes(ray.O, ray.D);
         Span<int> stack = stackalloc int[WideStackSize];
         Span<float> stackNear = stackalloc float[WideStackSize];
-        Span<float> laneNear = stackalloc float[4];
-        WideNode[] nodes = wideNodes;
-        int[] children = wideChildren;
-        BvhNode[] leaves = Nodes;
-        Primitive[] prims = Primitives;
-        float tBest = ray.t, uBest = 0, vBest = 0;
-        int primBest = -1;
+        Span<float> laneNear = stackalloc float[WideNode.Width];
+        WideNode* nodes = wideNodes;
+        var best = new Hit(ray.t);
+        float tBest = ray.t;
         int sp = 0, code = 0;
         while (true)
         {
-            if (code >= 0)
+            WideNode* node = nodes + code;
+            uint mask = IntersectBoxes(node, in lanes, tBest, out Vector256<float> near);
+            int* children = (int*)&node->Children;
+            uint leaves = mask & node->LeafMask;
+            if (leaves != 0)
             {
-                uint mask = IntersectBoxes(in nodes[code], ox, oy, oz, idx, idy, idz, tBest, out Vector128<float> near);
-                if (mask != 0)
+                do
                 {
-                    int first = 4 * code;
-                    if ((mask & (mask - 1)) == 0)
-                    {
-                        code = children[first + BitOperations.TrailingZeroCount(mask)];
-                        continue;
-                    }
-                    int a = BitOperations.TrailingZeroCount(mask);
-                    uint rest = mask & (mask - 1);
-                    if ((rest & (rest - 1)) == 0)
-                    {
-                        // Two children entered, the common case: the nearer next, the other waits.
-                        int b = BitOperations.TrailingZeroCount(rest);
-                        float da = near.GetElement(a), db = near.GetElement(b);
-                        if (db < da)
-                        {
-                            (a, b) = (b, a);
-                            (da, db) = (db, da);
-                        }
-                        stack[sp] = children[first + b];
-                        stackNear[sp++] = db;
-                        code = children[first + a];
-                        continue;
-                    }
+                    IntersectLeaf(packets + ~children[BitOperations.TrailingZeroCount(leaves)], in lanes, tBest, ref best);
+                    leaves &= leaves - 1;
+                } while (leaves != 0);
+                tBest = best.Nearest().ToScalar();
+            }
+            mask &= ~node->LeafMask;
+            if (mask != 0)
+            {
+                if ((mask & (mask - 1)) == 0)
+                {
+                    // One inner node entered, the commonest case.
+                    stack[sp] = children[BitOperations.TrailingZeroCount(mask)];
+                    stackNear[sp++] = near.GetElement(BitOperations.TrailingZeroCount(mask));
+                }
+                else
+                {
+                    // Push the entered inner nodes sorted so that the nearest is on top.
                     near.CopyTo(laneNear);
-                    // Push the entered children sorted so that the nearest is on top, then take it.
                     int bottom = sp;
                     do
                     {
@@ -200,82 +371,110 @@ internal sealed partial class Bvh
                             stackNear[j] = stackNear[j - 1];
                             j--;
                         }
-                        stack[j] = children[first + lane];
+                        stack[j] = children[lane];
                         stackNear[j] = d;
                     } while (mask != 0);
-                    code = stack[--sp];
-                    continue;
                 }
             }
-            else
-            {
-                ref BvhNode leaf = ref leaves[~code];
-                for (int i = leaf.LeftFirst, end = leaf.LeftFirst + leaf.Count; i < end; i++)
-                {
-                    float t = prims[i].Intersect(in O, in D, tBest, out float u, out float v);
-                    if (t < tBest)
-                    {
-                        tBest = t;
-                        primBest = i;
-                        uBest = u;
-                        vBest = v;
-                    }
-                }
-            }
-            // Next: the nearest waiting child that a hit found since has not put out of reach.
+            // Next: the nearest waiting node that a hit found since has not put out of reach.
             do
             {
-                if (sp == 0)
-                {
-                    if (primBest < 0) return false;
-                    ray.t = tBest;
-                    ray.primIdx = primBest;
-                    ray.u = uBest;
-                    ray.v = vBest;
-                    return true;
-                }
+                if (sp == 0) return best.Report(ref ray);
                 sp--;
             } while (stackNear[sp] > tBest);
             code = stack[sp];
         }
     }
 
+    /// <summary>
+    /// The nearest hit found so far, lane by lane: lane i holds the nearest of the primitives tested in lane
+    /// i of a packet (distance, u, v, leaf-order index; -1 while none).
+    /// </summary>
+    private struct Hit(float tMax)
+    {
+        public Vector128<float> T = Vector128.Create(tMax), U, V;
+        public Vector128<int> Prim = Vector128.Create(-1);
+
+        /// <summary>The least distance over the lanes, in every lane.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        public readonly Vector128<float> Nearest()
+        {
+            Vector128<float> m = Vector128.MinNative(T, Vector128.Shuffle(T, Vector128.Create(1, 0, 3, 2)));
+            return Vector128.MinNative(m, Vector128.Shuffle(m, Vector128.Create(2, 3, 0, 1)));
+        }
+
+        /// <summary>Writes the nearest hit into the ray; false when there is none.</summary>
+        public readonly bool Report(ref Ray ray)
+        {
+            // On a tie the lowest lane.
+            int lane = BitOperations.TrailingZeroCount(Vector128.Equals(T, Nearest()).ExtractMostSignificantBits());
+            int prim = Prim.GetElement(lane);
+            if (prim < 0) return false;
+            ray.t = T.GetElement(lane);
+            ray.primIdx = prim;
+            ray.u = U.GetElement(lane);
+            ray.v = V.GetElement(lane);
+            return true;
+        }
+    }
+
+    /// <summary>Tests a leaf's packets, keeping each lane's nearest hit in <paramref name="best"/>.</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static void IntersectLeaf(PrimitivePacket* packet, in RayLanes lanes, float tMax, ref Hit best)
+    {
+        while (true)
+        {
+            int flags = packet->Flags;
+            Vector128<float> t, u, v;
+            if ((flags & PrimitivePacket.Spheres) == 0) t = IntersectPacket(packet, in lanes, tMax, out u, out v);
+            else
+            {
+                t = IntersectSpherePacket(packet, in lanes, tMax);
+                u = v = Vector128<float>.Zero;
+            }
+            Vector128<float> nearer = Vector128.LessThan(t, best.T);
+            best.T = Vector128.ConditionalSelect(nearer, t, best.T);
+            best.U = Vector128.ConditionalSelect(nearer, u, best.U);
+            best.V = Vector128.ConditionalSelect(nearer, v, best.V);
+            best.Prim = Vector128.ConditionalSelect(nearer.AsInt32(), Vector128.Create(packet->First) + Vector128.Create(0, 1, 2, 3), best.Prim);
+            if ((flags & PrimitivePacket.MoreFollows) == 0) return;
+            packet++;
+        }
+    }
+
+    /// <summary>True when some primitive of the leaf lies on the ray nearer than <paramref name="tMax"/>.</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static bool OccludesLeaf(PrimitivePacket* packet, in RayLanes lanes, float tMax)
+    {
+        while (true)
+        {
+            int flags = packet->Flags;
+            Vector128<float> t = (flags & PrimitivePacket.Spheres) == 0
+                ? IntersectPacket(packet, in lanes, tMax, out _, out _)
+                : IntersectSpherePacket(packet, in lanes, tMax);
+            if (Vector128.LessThan(t, Vector128.Create(tMax)).ExtractMostSignificantBits() != 0) return true;
+            if ((flags & PrimitivePacket.MoreFollows) == 0) return false;
+            packet++;
+        }
+    }
+
     /// <summary>True when any primitive lies on the ray closer than <paramref name="tMax"/> (early exit: shadow rays).</summary>
     internal bool IsOccluded(Vector3 O, Vector3 D, float tMax)
     {
-        if (Primitives.Length == 0) return false;
-        Vector128<float> ox = Vector128.Create(O.X), oy = Vector128.Create(O.Y), oz = Vector128.Create(O.Z);
-        Vector128<float> idx = Vector128.Create(1f / D.X), idy = Vector128.Create(1f / D.Y), idz = Vector128.Create(1f / D.Z);
+        if (packetCount == 0) return false;
+        var lanes = new RayLanes(O, D);
         Span<int> stack = stackalloc int[WideStackSize];
-        WideNode[] nodes = wideNodes;
-        int[] children = wideChildren;
-        BvhNode[] leaves = Nodes;
-        Primitive[] prims = Primitives;
+        WideNode* nodes = wideNodes;
         int sp = 0, code = 0;
         while (true)
         {
-            if (code >= 0)
-            {
-                uint mask = IntersectBoxes(in nodes[code], ox, oy, oz, idx, idy, idz, tMax, out _);
-                if (mask != 0)
-                {
-                    int first = 4 * code;
-                    code = children[first + BitOperations.TrailingZeroCount(mask)];
-                    mask &= mask - 1;
-                    while (mask != 0)
-                    {
-                        stack[sp++] = children[first + BitOperations.TrailingZeroCount(mask)];
-                        mask &= mask - 1;
-                    }
-                    continue;
-                }
-            }
-            else
-            {
-                ref BvhNode leaf = ref leaves[~code];
-                for (int i = leaf.LeftFirst, end = leaf.LeftFirst + leaf.Count; i < end; i++)
-                    if (prims[i].Intersect(in O, in D, tMax, out _, out _) < tMax) return true;
-            }
+            WideNode* node = nodes + code;
+            uint mask = IntersectBoxes(node, in lanes, tMax, out _);
+            int* children = (int*)&node->Children;
+            for (uint leaves = mask & node->LeafMask; leaves != 0; leaves &= leaves - 1)
+                if (OccludesLeaf(packets + ~children[BitOperations.TrailingZeroCount(leaves)], in lanes, tMax)) return true;
+            for (mask &= ~node->LeafMask; mask != 0; mask &= mask - 1)
+                stack[sp++] = children[BitOperations.TrailingZeroCount(mask)];
             if (sp == 0) return false;
             code = stack[--sp];
         }

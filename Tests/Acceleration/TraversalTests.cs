@@ -130,6 +130,76 @@ public class TraversalTests
         return sum;
     }
 
+    /// <summary>
+    /// Copies of one triangle, one quad and one sphere cannot be told apart by any split, so they end in
+    /// leaves of more than four primitives, which span several packets; every copy must still be found.
+    /// </summary>
+    [Fact]
+    public void LeavesOfCoincidentPrimitivesMatchBruteForce()
+    {
+        var rng = new Rng(31UL);
+        var soup = new List<Primitive>(RandomSoup(ref rng, 50));
+        for (int i = 0; i < 40; i++) soup.Add(Primitive.Triangle(new(0.2f, 0.2f, 0.5f), new(0.8f, 0.3f, 0.5f), new(0.4f, 0.9f, 0.5f)));
+        for (int i = 0; i < 20; i++) soup.Add(Primitive.Quad(new(0.1f, 0.1f, 0.7f), new(0.5f, 0, 0), new(0, 0.5f, 0)));
+        for (int i = 0; i < 20; i++) soup.Add(Primitive.Sphere(new(0.6f, 0.6f, 0.3f), 0.15f));
+        var bvh = new Bvh(soup.ToArray());
+        Assert.Contains(bvh.Nodes.Take(bvh.NodeCount), n => n.IsLeaf && n.Count > 4);
+        int hits = 0;
+        for (int r = 0; r < 3000; r++)
+        {
+            Ray ray = RandomRay(ref rng, r), expected = ray;
+            BruteForceNearest(bvh.Primitives, ref expected);
+            Assert.Equal(expected.primIdx >= 0, bvh.Intersect(ref ray));
+            Assert.Equal(expected.primIdx >= 0, bvh.IsOccluded(ray.O, ray.D, Ray.NoLimit));
+            if (expected.primIdx < 0) continue;
+            hits++;
+            Assert.True(MathF.Abs(ray.t - expected.t) <= RelativeTolerance * expected.t, $"ray {r}: BVH t {ray.t}, brute force t {expected.t}");
+        }
+        // 217 of the 3,000 rays hit (the copies sit in a corner of the cube): enough to test every kind of leaf.
+        Assert.True(hits > 150, $"only {hits} hits");
+    }
+
+    /// <summary>
+    /// Rays that run inside a box's face: direction components of zero and origin coordinates exactly on the
+    /// box planes, where a careless slab test computes 0 times infinity = NaN. Such a ray once entered the
+    /// unused lanes of a node and never returned; now it must agree with the brute force, and return.
+    /// </summary>
+    [Fact]
+    public void RaysInBoxFacesMatchBruteForce()
+    {
+        var rng = new Rng(77UL);
+        Primitive[] soup = RandomSoup(ref rng, 300);
+        var bvh = new Bvh(soup);
+        int hits = 0;
+        for (int r = 0; r < 4000; r++)
+        {
+            soup[rng.NextInt(soup.Length)].Bounds(out Vector3 min, out Vector3 max);
+            Vector3 o = 2f * RandomPoint(ref rng) - new Vector3(0.5f);
+            // One or two coordinates of the origin on a box plane (or at zero), the direction still in them.
+            Vector3 d = RandomPoint(ref rng) - new Vector3(0.5f);
+            for (int axis = 0, zeroed = 0; axis < 3 && zeroed < 2; axis++)
+            {
+                if (rng.RandomFloat() < 0.4f) continue;
+                float plane = rng.NextInt(3) switch { 0 => Component(min, axis), 1 => Component(max, axis), _ => 0f };
+                o = WithComponent(o, axis, plane);
+                d = WithComponent(d, axis, 0f);
+                zeroed++;
+            }
+            if (d.LengthSquared() < 1e-6f) continue;
+            var ray = new Ray(o, Vector3.Normalize(d));
+            Ray expected = ray;
+            BruteForceNearest(bvh.Primitives, ref expected);
+            Assert.True(bvh.Intersect(ref ray) == (expected.primIdx >= 0), $"ray {r} ({ray.O} -> {ray.D}): hit differs from brute force");
+            if (expected.primIdx < 0) continue;
+            hits++;
+            Assert.True(MathF.Abs(ray.t - expected.t) <= RelativeTolerance * expected.t, $"ray {r} ({ray.O} -> {ray.D}): BVH t {ray.t}, brute force t {expected.t}");
+            Assert.True(bvh.IsOccluded(ray.O, ray.D, Ray.NoLimit), $"ray {r}: hit but not occluded");
+        }
+        Assert.True(hits > 400, $"only {hits} hits");
+    }
+
+    private static float Component(Vector3 v, int axis) => axis switch { 0 => v.X, 1 => v.Y, _ => v.Z };
+
     [Fact]
     public void EmptyBvhHitsNothing()
     {
