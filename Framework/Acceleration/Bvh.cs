@@ -24,7 +24,7 @@ internal sealed unsafe partial class Bvh
     private const int Bins = 12;
     private const int MaxLeafSize = 4;
     private const float TraversalCost = 1f;
-    private const float IntersectionCost = 2f;
+    private const float IntersectionCost = 4f;
     /// <summary>Deep enough for any tree this builder makes: a split always separates centroids.</summary>
     internal const int StackSize = 64;
 

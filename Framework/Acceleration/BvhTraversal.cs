@@ -404,6 +404,7 @@ internal sealed unsafe partial class Bvh
         }
 
         /// <summary>Writes the nearest hit into the ray; false when there is none.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public readonly bool Report(ref Ray ray)
         {
             // On a tie the lowest lane.

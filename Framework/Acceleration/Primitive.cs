@@ -113,4 +113,6 @@ internal struct PrimitiveInfo
     public Vector3 Normal;
     /// <summary>Index of three per-corner shading normals in the scene's normal array, or -1.</summary>
     public int CornerNormals;
+    /// <summary>The primitive's kind, here too, so that a hit on a flat primitive needs no second record.</summary>
+    public PrimitiveKind Kind;
 }

@@ -89,7 +89,7 @@ public sealed class Scene
             }
             bvh = new Bvh(System.Runtime.InteropServices.CollectionsMarshal.AsSpan(sink.Primitives));
             infos = new PrimitiveInfo[bvh.Primitives.Length];
-            for (int i = 0; i < infos.Length; i++) infos[i] = sink.Infos[bvh.Order[i]];
+            for (int i = 0; i < infos.Length; i++) infos[i] = sink.Infos[bvh.Order[i]] with { Kind = bvh.Primitives[i].Kind };
             cornerNormals = sink.CornerNormals.ToArray();
             planes = sink.Planes.ToArray();
             var lightList = new List<int>();
@@ -128,7 +128,7 @@ public sealed class Scene
         {
             ref PrimitiveInfo info = ref infos[ray.primIdx];
             ray.objIdx = info.ObjIdx;
-            Vector3 geometric = bvh.Primitives[ray.primIdx].Kind == PrimitiveKind.Sphere
+            Vector3 geometric = info.Kind == PrimitiveKind.Sphere
                 ? Vector3.Normalize(ray.I - bvh.Primitives[ray.primIdx].A)
                 : info.Normal;
             Vector3 shading = geometric;
@@ -209,7 +209,7 @@ public sealed class Scene
         {
             case PrimitiveKind.Sphere:
                 float z = 1 - 2 * r1, s = MathF.Sqrt(MathF.Max(0, 1 - z * z));
-                (float sinPhi, float cosPhi) = MathF.SinCos(RTTools.TWOPI * r2);
+                (float sinPhi, float cosPhi) = RTTools.SinCosOfTurns(r2);
                 normal = new Vector3(s * cosPhi, s * sinPhi, z);
                 point = p.A + MathF.Sqrt(p.RadiusSquared) * normal;
                 break;

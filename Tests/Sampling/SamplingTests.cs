@@ -64,6 +64,36 @@ public class SamplingTests
         AssertChiSquare(statistic);
     }
 
+    /// <summary>
+    /// The sampling routines' own sine and cosine against double-precision Math over a fine grid of angles
+    /// and every float near the quadrant boundaries. Bound 2.5e-7: the series' truncation (below 3e-8 on an
+    /// eighth of a turn) plus four float roundings of numbers up to 1 (6e-8 each). A wrong quadrant or sign
+    /// is off by up to 2.
+    /// </summary>
+    [Fact]
+    public void SinCosOfTurns_matches_Math_within_a_few_float_roundings()
+    {
+        var turns = new List<float>();
+        for (int i = 0; i <= 1_000_000; i++) turns.Add(i / 1_000_000f);
+        foreach (float boundary in new[] { 0f, 0.125f, 0.25f, 0.375f, 0.5f, 0.625f, 0.75f, 0.875f, 1f })
+        {
+            float below = boundary, above = boundary;
+            for (int i = 0; i < 8; i++)
+            {
+                turns.Add(below = MathF.BitDecrement(below));
+                turns.Add(above = MathF.BitIncrement(above));
+            }
+        }
+        double worst = 0;
+        foreach (float u in turns)
+        {
+            (float s, float c) = RTTools.SinCosOfTurns(u);
+            double angle = 2 * Math.PI * u;
+            worst = Math.Max(worst, Math.Max(Math.Abs(s - Math.Sin(angle)), Math.Abs(c - Math.Cos(angle))));
+        }
+        Assert.True(worst < 2.5e-7, $"largest error {worst:E2}");
+    }
+
     [Fact]
     public void UniformSphere_is_uniform_over_both_hemispheres()
     {
