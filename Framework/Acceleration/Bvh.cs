@@ -1,5 +1,6 @@
 using System.Numerics;
 using System.Runtime.CompilerServices;
+using System.Runtime.Intrinsics;
 
 namespace PathTracing.Acceleration;
 
@@ -36,54 +37,60 @@ internal sealed unsafe partial class Bvh
     internal readonly int[] Order;
 
     // Per-primitive build data, indexed by position in Order and permuted with it, so every pass of the
-    // build reads memory in order rather than through the index.
-    private readonly Vector3[] centroids;
-    private readonly Vector3[] boxMin, boxMax;
+    // build reads memory in order rather than through the index. Boxes are Vector128 (the fourth lane
+    // unused): one instruction per min, max or centroid, where System.Numerics' Vector3 takes several.
+    // A centroid is (min + max) / 2, computed where it is needed, the same way everywhere.
+    private readonly Vector128<float>[] boxMin, boxMax;
 
     public Bvh(ReadOnlySpan<Primitive> primitives)
     {
         int n = primitives.Length;
         Order = new int[n];
-        centroids = new Vector3[n];
-        boxMin = new Vector3[n];
-        boxMax = new Vector3[n];
+        boxMin = GC.AllocateUninitializedArray<Vector128<float>>(n);
+        boxMax = GC.AllocateUninitializedArray<Vector128<float>>(n);
         for (int i = 0; i < n; i++)
         {
             Order[i] = i;
-            primitives[i].Bounds(out boxMin[i], out boxMax[i]);
-            centroids[i] = 0.5f * (boxMin[i] + boxMax[i]);
+            primitives[i].Bounds(out Vector3 min, out Vector3 max);
+            boxMin[i] = min.AsVector128();
+            boxMax[i] = max.AsVector128();
         }
-        Nodes = new BvhNode[Math.Max(1, 2 * n - 1)];
+        // Nodes past NodeCount are never read.
+        Nodes = GC.AllocateUninitializedArray<BvhNode>(Math.Max(1, 2 * n - 1));
         NodeCount = 1;
         Nodes[0] = new BvhNode { LeftFirst = 0, Count = n };
-        UpdateBounds(0, out Vector3 centroidMin, out Vector3 centroidMax);
+        UpdateBounds(0, out Vector128<float> centroidMin, out Vector128<float> centroidMax);
         if (n > 0) Subdivide(0, 0, centroidMin, centroidMax);
-        Primitives = new Primitive[n];
+        Primitives = GC.AllocateUninitializedArray<Primitive>(n);
         for (int i = 0; i < n; i++) Primitives[i] = primitives[Order[i]];
         BuildWide();
     }
 
     public int Depth { get; private set; }
 
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private Vector128<float> Centroid(int i) => (boxMin[i] + boxMax[i]) * 0.5f;
+
     /// <summary>Sets a node's box from its primitives, and returns the box of their centroids (what the bins divide).</summary>
-    private void UpdateBounds(int nodeIndex, out Vector3 centroidMin, out Vector3 centroidMax)
+    private void UpdateBounds(int nodeIndex, out Vector128<float> centroidMin, out Vector128<float> centroidMax)
     {
         ref BvhNode node = ref Nodes[nodeIndex];
-        Vector3 min = new(float.PositiveInfinity), max = new(float.NegativeInfinity);
+        Vector128<float> min = Vector128.Create(float.PositiveInfinity), max = Vector128.Create(float.NegativeInfinity);
         centroidMin = min;
         centroidMax = max;
         for (int i = node.LeftFirst; i < node.LeftFirst + node.Count; i++)
         {
-            min = Vector3.Min(min, boxMin[i]);
-            max = Vector3.Max(max, boxMax[i]);
-            centroidMin = Vector3.Min(centroidMin, centroids[i]);
-            centroidMax = Vector3.Max(centroidMax, centroids[i]);
+            min = Vector128.Min(min, boxMin[i]);
+            max = Vector128.Max(max, boxMax[i]);
+            Vector128<float> c = Centroid(i);
+            centroidMin = Vector128.Min(centroidMin, c);
+            centroidMax = Vector128.Max(centroidMax, c);
         }
-        node.Min = min;
-        node.Max = max;
+        node.Min = min.AsVector3();
+        node.Max = max.AsVector3();
     }
 
-    private void Subdivide(int nodeIndex, int depth, Vector3 centroidMin, Vector3 centroidMax)
+    private void Subdivide(int nodeIndex, int depth, Vector128<float> centroidMin, Vector128<float> centroidMax)
     {
         Depth = Math.Max(Depth, depth);
         ref BvhNode node = ref Nodes[nodeIndex];
@@ -94,23 +101,22 @@ internal sealed unsafe partial class Bvh
 
         // Partition by bin, with the same arithmetic as the binning, so the sides hold exactly the counted primitives.
         int axis = split.Axis;
-        float cMin = Component(centroidMin, axis), scale = split.Scale;
-        Vector3 leftCMin = new(float.PositiveInfinity), leftCMax = new(float.NegativeInfinity);
-        Vector3 rightCMin = leftCMin, rightCMax = leftCMax;
+        Vector128<float> leftCMin = Vector128.Create(float.PositiveInfinity), leftCMax = Vector128.Create(float.NegativeInfinity);
+        Vector128<float> rightCMin = leftCMin, rightCMax = leftCMax;
         int first = node.LeftFirst, last = first + node.Count - 1, i = first;
         while (i <= last)
         {
-            Vector3 c = centroids[i];
-            if (Bin(Component(c, axis), cMin, scale) <= split.Bin)
+            Vector128<float> c = Centroid(i);
+            if (BinsOf(c, centroidMin, split.Scale).GetElement(axis) <= split.Bin)
             {
-                leftCMin = Vector3.Min(leftCMin, c);
-                leftCMax = Vector3.Max(leftCMax, c);
+                leftCMin = Vector128.Min(leftCMin, c);
+                leftCMax = Vector128.Max(leftCMax, c);
                 i++;
             }
             else
             {
-                rightCMin = Vector3.Min(rightCMin, c);
-                rightCMax = Vector3.Max(rightCMax, c);
+                rightCMin = Vector128.Min(rightCMin, c);
+                rightCMax = Vector128.Max(rightCMax, c);
                 Swap(i, last);
                 last--;
             }
@@ -130,8 +136,8 @@ internal sealed unsafe partial class Bvh
         else
         {
             NodeCount += 2;
-            Nodes[left] = new BvhNode { LeftFirst = first, Count = leftCount, Min = split.LeftMin, Max = split.LeftMax };
-            Nodes[left + 1] = new BvhNode { LeftFirst = first + leftCount, Count = node.Count - leftCount, Min = split.RightMin, Max = split.RightMax };
+            Nodes[left] = new BvhNode { LeftFirst = first, Count = leftCount, Min = split.LeftMin.AsVector3(), Max = split.LeftMax.AsVector3() };
+            Nodes[left + 1] = new BvhNode { LeftFirst = first + leftCount, Count = node.Count - leftCount, Min = split.RightMin.AsVector3(), Max = split.RightMax.AsVector3() };
         }
         node.LeftFirst = left;
         node.Count = 0;
@@ -143,21 +149,24 @@ internal sealed unsafe partial class Bvh
     private void Swap(int a, int b)
     {
         (Order[a], Order[b]) = (Order[b], Order[a]);
-        (centroids[a], centroids[b]) = (centroids[b], centroids[a]);
         (boxMin[a], boxMin[b]) = (boxMin[b], boxMin[a]);
         (boxMax[a], boxMax[b]) = (boxMax[b], boxMax[a]);
     }
 
-    /// <summary>The bin of a centroid coordinate: centroids from <paramref name="cMin"/> over the node's extent fall in 0 .. Bins - 1.</summary>
+    /// <summary>
+    /// The bins of a centroid along the three axes: centroids from <paramref name="cMin"/> over the node's
+    /// extent fall in 0 .. Bins - 1. A degenerate axis (infinite scale, 0 * infinity = NaN) gives bin 0.
+    /// </summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    private static int Bin(float c, float cMin, float scale) => Math.Clamp((int)((c - cMin) * scale), 0, Bins - 1);
+    private static Vector128<int> BinsOf(Vector128<float> c, Vector128<float> cMin, Vector128<float> scale) =>
+        Vector128.Min(Vector128.Max(Vector128.ConvertToInt32((c - cMin) * scale), Vector128<int>.Zero), Vector128.Create(Bins - 1));
 
     /// <summary>The best plane found: split after bin <see cref="Bin"/> of <see cref="Axis"/> (-1: none), its SAH cost, and the two sides' boxes.</summary>
     private struct Split
     {
         public int Axis, Bin;
-        public float Cost, Scale;
-        public Vector3 LeftMin, LeftMax, RightMin, RightMax;
+        public float Cost;
+        public Vector128<float> Scale, LeftMin, LeftMax, RightMin, RightMax;
     }
 
     /// <summary>
@@ -165,52 +174,53 @@ internal sealed unsafe partial class Bvh
     /// price every split plane by the surface area heuristic: traversal cost plus each side's primitive count
     /// times its area relative to the parent's.
     /// </summary>
-    private Split FindBestSplit(in BvhNode node, Vector3 centroidMin, Vector3 centroidMax)
+    private Split FindBestSplit(in BvhNode node, Vector128<float> centroidMin, Vector128<float> centroidMax)
     {
         var best = new Split { Axis = -1, Cost = float.PositiveInfinity };
-        Span<Vector3> binMin = stackalloc Vector3[3 * Bins], binMax = stackalloc Vector3[3 * Bins];
+        Span<Vector128<float>> binMin = stackalloc Vector128<float>[3 * Bins], binMax = stackalloc Vector128<float>[3 * Bins];
         Span<int> binCount = stackalloc int[3 * Bins];
         Span<float> rightArea = stackalloc float[Bins - 1];
         Span<int> rightCount = stackalloc int[Bins - 1];
-        binMin.Fill(new Vector3(float.PositiveInfinity));
-        binMax.Fill(new Vector3(float.NegativeInfinity));
+        binMin.Fill(Vector128.Create(float.PositiveInfinity));
+        binMax.Fill(Vector128.Create(float.NegativeInfinity));
         binCount.Clear();
-        Vector3 extent = centroidMax - centroidMin;
-        Vector3 scale = new(Bins / extent.X, Bins / extent.Y, Bins / extent.Z);
+        Vector128<float> extent = centroidMax - centroidMin;
+        Vector128<float> scale = Vector128.Create((float)Bins) / extent;
+        Vector128<int> axisOffset = Vector128.Create(0, Bins, 2 * Bins, 0);
         for (int i = node.LeftFirst, end = node.LeftFirst + node.Count; i < end; i++)
         {
-            Vector3 c = centroids[i], lo = boxMin[i], hi = boxMax[i];
+            Vector128<float> lo = boxMin[i], hi = boxMax[i];
+            Vector128<int> b = BinsOf((lo + hi) * 0.5f, centroidMin, scale) + axisOffset;
             for (int axis = 0; axis < 3; axis++)
             {
-                int b = axis * Bins + Bin(Component(c, axis), Component(centroidMin, axis), Component(scale, axis));
-                binCount[b]++;
-                binMin[b] = Vector3.Min(binMin[b], lo);
-                binMax[b] = Vector3.Max(binMax[b], hi);
+                int k = b.GetElement(axis);
+                binCount[k]++;
+                binMin[k] = Vector128.Min(binMin[k], lo);
+                binMax[k] = Vector128.Max(binMax[k], hi);
             }
         }
-        float parentArea = HalfArea(node.Min, node.Max);
+        float parentArea = HalfArea(node.Min.AsVector128(), node.Max.AsVector128());
         for (int axis = 0; axis < 3; axis++)
         {
-            float axisScale = Component(scale, axis);
-            if (!(Component(extent, axis) > 0) || !float.IsFinite(axisScale)) continue;
+            if (!(extent.GetElement(axis) > 0) || !float.IsFinite(scale.GetElement(axis))) continue;
             int o = axis * Bins;
-            Vector3 rMin = new(float.PositiveInfinity), rMax = new(float.NegativeInfinity);
+            Vector128<float> rMin = Vector128.Create(float.PositiveInfinity), rMax = Vector128.Create(float.NegativeInfinity);
             int rSum = 0;
             for (int b = Bins - 1; b > 0; b--)
             {
                 rSum += binCount[o + b];
-                rMin = Vector3.Min(rMin, binMin[o + b]);
-                rMax = Vector3.Max(rMax, binMax[o + b]);
+                rMin = Vector128.Min(rMin, binMin[o + b]);
+                rMax = Vector128.Max(rMax, binMax[o + b]);
                 rightCount[b - 1] = rSum;
                 rightArea[b - 1] = HalfArea(rMin, rMax);
             }
-            Vector3 lMin = new(float.PositiveInfinity), lMax = new(float.NegativeInfinity);
+            Vector128<float> lMin = Vector128.Create(float.PositiveInfinity), lMax = Vector128.Create(float.NegativeInfinity);
             int lSum = 0;
             for (int b = 0; b < Bins - 1; b++)
             {
                 lSum += binCount[o + b];
-                lMin = Vector3.Min(lMin, binMin[o + b]);
-                lMax = Vector3.Max(lMax, binMax[o + b]);
+                lMin = Vector128.Min(lMin, binMin[o + b]);
+                lMax = Vector128.Max(lMax, binMax[o + b]);
                 if (lSum == 0 || rightCount[b] == 0) continue;
                 float cost = TraversalCost + IntersectionCost * (Packets(lSum) * HalfArea(lMin, lMax) + Packets(rightCount[b]) * rightArea[b]) / parentArea;
                 if (cost < best.Cost)
@@ -218,7 +228,6 @@ internal sealed unsafe partial class Bvh
                     best.Cost = cost;
                     best.Axis = axis;
                     best.Bin = b;
-                    best.Scale = axisScale;
                     best.LeftMin = lMin;
                     best.LeftMax = lMax;
                 }
@@ -226,12 +235,13 @@ internal sealed unsafe partial class Bvh
         }
         if (best.Axis >= 0)
         {
+            best.Scale = scale;
             int o = best.Axis * Bins;
-            Vector3 rMin = new(float.PositiveInfinity), rMax = new(float.NegativeInfinity);
+            Vector128<float> rMin = Vector128.Create(float.PositiveInfinity), rMax = Vector128.Create(float.NegativeInfinity);
             for (int b = best.Bin + 1; b < Bins; b++)
             {
-                rMin = Vector3.Min(rMin, binMin[o + b]);
-                rMax = Vector3.Max(rMax, binMax[o + b]);
+                rMin = Vector128.Min(rMin, binMin[o + b]);
+                rMax = Vector128.Max(rMax, binMax[o + b]);
             }
             best.RightMin = rMin;
             best.RightMax = rMax;
@@ -242,12 +252,10 @@ internal sealed unsafe partial class Bvh
     /// <summary>How many four-lane packets <paramref name="count"/> primitives fill: a leaf costs one SIMD test per packet, not one per primitive.</summary>
     private static int Packets(int count) => (count + 3) >> 2;
 
-    [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    private static float Component(Vector3 v, int axis) => axis == 0 ? v.X : axis == 1 ? v.Y : v.Z;
-
-    private static float HalfArea(Vector3 min, Vector3 max)
+    private static float HalfArea(Vector128<float> min, Vector128<float> max)
     {
-        Vector3 e = max - min;
-        return e.X * e.Y + e.Y * e.Z + e.Z * e.X;
+        Vector128<float> e = max - min;
+        float x = e.GetElement(0), y = e.GetElement(1), z = e.GetElement(2);
+        return x * y + y * z + z * x;
     }
 }

@@ -81,27 +81,37 @@ internal sealed unsafe partial class Bvh
     /// </summary>
     private void BuildWide()
     {
-        var nodes = new List<WideNode>();
-        var packetList = new List<PrimitivePacket>();
-        if (Primitives.Length > 0) AddWide(0, nodes, packetList);
-        WideNodeCount = nodes.Count;
-        packetCount = packetList.Count;
-        wideNodes = Pin(CollectionsMarshal.AsSpan(nodes), out wideMemory);
-        packets = Pin(CollectionsMarshal.AsSpan(packetList), out packetMemory);
+        // Sized exactly before they are filled: each wide node takes at least one inner binary node, and a
+        // leaf makes a packet per four flat primitives and one per four spheres.
+        int inner = 0, packetsNeeded = 0;
+        for (int i = 0; i < NodeCount; i++)
+        {
+            ref BvhNode node = ref Nodes[i];
+            if (!node.IsLeaf)
+            {
+                inner++;
+                continue;
+            }
+            int spheres = 0;
+            for (int p = node.LeftFirst; p < node.LeftFirst + node.Count; p++)
+                if (Primitives[p].Kind == PrimitiveKind.Sphere) spheres++;
+            packetsNeeded += Packets(node.Count - spheres) + Packets(spheres);
+        }
+        wideNodes = Allocate<WideNode>(Math.Max(1, inner), out wideMemory);
+        packets = Allocate<PrimitivePacket>(packetsNeeded, out packetMemory);
+        if (Primitives.Length > 0) AddWide(0);
     }
 
-    /// <summary>Copies <paramref name="items"/> into pinned memory aligned to 128 bytes.</summary>
-    private static T* Pin<T>(ReadOnlySpan<T> items, out byte[] memory) where T : unmanaged
+    /// <summary>Pinned memory for <paramref name="count"/> items, aligned to 128 bytes.</summary>
+    private static T* Allocate<T>(int count, out byte[] memory) where T : unmanaged
     {
         const int Alignment = 128;
-        memory = GC.AllocateUninitializedArray<byte>(items.Length * sizeof(T) + Alignment, pinned: true);
+        memory = GC.AllocateUninitializedArray<byte>(count * sizeof(T) + Alignment, pinned: true);
         nuint start = (nuint)Unsafe.AsPointer(ref MemoryMarshal.GetArrayDataReference(memory));
-        T* aligned = (T*)((start + Alignment - 1) & ~(nuint)(Alignment - 1));
-        items.CopyTo(new Span<T>(aligned, items.Length));
-        return aligned;
+        return (T*)((start + Alignment - 1) & ~(nuint)(Alignment - 1));
     }
 
-    private int AddWide(int binaryIndex, List<WideNode> nodes, List<PrimitivePacket> packetList)
+    private int AddWide(int binaryIndex)
     {
         Span<int> open = stackalloc int[WideNode.Width];
         int count = 0;
@@ -119,7 +129,7 @@ internal sealed unsafe partial class Bvh
             {
                 ref BvhNode c = ref Nodes[open[i]];
                 if (c.IsLeaf) continue;
-                float area = HalfArea(c.Min, c.Max);
+                float area = HalfArea(c.Min.AsVector128(), c.Max.AsVector128());
                 if (area > bestArea)
                 {
                     bestArea = area;
@@ -131,8 +141,7 @@ internal sealed unsafe partial class Bvh
             open[best] = Nodes[opened].LeftFirst;
             open[count++] = Nodes[opened].LeftFirst + 1;
         }
-        int index = nodes.Count;
-        nodes.Add(default);
+        int index = WideNodeCount++;
         WideNode node = default;
         const int W = WideNode.Width;
         float* box = (float*)&node;
@@ -151,13 +160,13 @@ internal sealed unsafe partial class Bvh
         {
             if (Nodes[open[i]].IsLeaf)
             {
-                children[i] = ~AddPackets(in Nodes[open[i]], packetList);
+                children[i] = ~AddPackets(in Nodes[open[i]]);
                 node.LeafMask |= 1u << i;
             }
-            else children[i] = AddWide(open[i], nodes, packetList);
+            else children[i] = AddWide(open[i]);
             node.ChildMask |= 1u << i;
         }
-        nodes[index] = node;
+        wideNodes[index] = node;
         return index;
     }
 
@@ -165,9 +174,9 @@ internal sealed unsafe partial class Bvh
     /// Turns a binary leaf into packets of four, flat primitives first and spheres after them (reordering
     /// the leaf's primitives so), and returns the first packet.
     /// </summary>
-    private int AddPackets(in BvhNode leaf, List<PrimitivePacket> packetList)
+    private int AddPackets(in BvhNode leaf)
     {
-        int first = packetList.Count, end = leaf.LeftFirst + leaf.Count;
+        int first = packetCount, end = leaf.LeftFirst + leaf.Count;
         // Spheres to the end of the leaf, keeping each kind's order.
         int flat = leaf.LeftFirst;
         for (int i = leaf.LeftFirst; i < end; i++)
@@ -209,7 +218,7 @@ internal sealed unsafe partial class Bvh
                 (lanes[24 + lane], lanes[28 + lane], lanes[32 + lane]) = (p.E2.X, p.E2.Y, p.E2.Z);
             }
             if (stop < end) packet.Flags |= PrimitivePacket.MoreFollows;
-            packetList.Add(packet);
+            packets[packetCount++] = packet;
             start = stop;
         }
         return first;
