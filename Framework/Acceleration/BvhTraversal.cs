@@ -332,9 +332,10 @@ internal sealed unsafe partial class Bvh
     {
         if (packetCount == 0) return false;
         var lanes = new RayLanes(ray.O, ray.D);
-        Span<int> stack = stackalloc int[WideStackSize];
-        Span<float> stackNear = stackalloc float[WideStackSize];
-        Span<float> laneNear = stackalloc float[WideNode.Width];
+        // Raw stacks: their depth is bounded by WideStackSize (see there), and the loop indexes them often.
+        int* stack = stackalloc int[WideStackSize];
+        float* stackNear = stackalloc float[WideStackSize];
+        float* laneNear = stackalloc float[WideNode.Width];
         WideNode* nodes = wideNodes;
         var best = new Hit(ray.t);
         float tBest = ray.t;
@@ -357,17 +358,24 @@ internal sealed unsafe partial class Bvh
             mask &= ~node->LeafMask;
             if (mask != 0)
             {
-                if ((mask & (mask - 1)) == 0)
+                near.Store(laneNear);
+                int a = BitOperations.TrailingZeroCount(mask);
+                mask &= mask - 1;
+                if (mask == 0)
                 {
-                    // One inner node entered, the commonest case.
-                    stack[sp] = children[BitOperations.TrailingZeroCount(mask)];
-                    stackNear[sp++] = near.GetElement(BitOperations.TrailingZeroCount(mask));
+                    // One inner node entered, the commonest case: straight there, unless a leaf here hit nearer.
+                    if (laneNear[a] <= tBest)
+                    {
+                        code = children[a];
+                        continue;
+                    }
                 }
                 else
                 {
-                    // Push the entered inner nodes sorted so that the nearest is on top.
-                    near.CopyTo(laneNear);
+                    // Several: all on the stack, sorted so that the nearest is on top.
                     int bottom = sp;
+                    stack[sp] = children[a];
+                    stackNear[sp++] = laneNear[a];
                     do
                     {
                         int lane = BitOperations.TrailingZeroCount(mask);
@@ -473,7 +481,7 @@ internal sealed unsafe partial class Bvh
     {
         if (packetCount == 0) return false;
         var lanes = new RayLanes(O, D);
-        Span<int> stack = stackalloc int[WideStackSize];
+        int* stack = stackalloc int[WideStackSize];
         WideNode* nodes = wideNodes;
         int sp = 0, code = 0;
         while (true)
