@@ -40,7 +40,7 @@ internal sealed unsafe partial class Bvh
     // build reads memory in order rather than through the index. Boxes are Vector128 (the fourth lane
     // unused): one instruction per min, max or centroid, where System.Numerics' Vector3 takes several.
     // A centroid is (min + max) / 2, computed where it is needed, the same way everywhere.
-    private readonly Vector128<float>[] boxMin, boxMax;
+    private Vector128<float>[] boxMin, boxMax;
 
     public Bvh(ReadOnlySpan<Primitive> primitives)
     {
@@ -64,6 +64,8 @@ internal sealed unsafe partial class Bvh
         Primitives = GC.AllocateUninitializedArray<Primitive>(n);
         for (int i = 0; i < n; i++) Primitives[i] = primitives[Order[i]];
         BuildWide();
+        // Build data only: let it go with the build.
+        boxMin = boxMax = [];
     }
 
     public int Depth { get; private set; }

@@ -47,9 +47,9 @@ public class PathTracer(Scene scene) : Kernel(scene)
             case Lobe.Mirror:
                 if (ray.backFacing && !material.twoSided) return BLACK;
                 // continue in fixed direction
-                return material.albedo * Sample(Scattering.Reflected(ray), ref rng, depth + 1) / survival;
+                return material.albedo / survival * Sample(Scattering.Reflected(ray), ref rng, depth + 1);
             case Lobe.Dielectric:
-                return material.albedo * Sample(Scattering.ThroughDielectric(ray, material, ref rng), ref rng, depth + 1) / survival;
+                return material.albedo / survival * Sample(Scattering.ThroughDielectric(ray, material, ref rng), ref rng, depth + 1);
         }
         if (ray.backFacing && !material.twoSided) return BLACK;
         // continue in random direction
@@ -58,7 +58,10 @@ public class PathTracer(Scene scene) : Kernel(scene)
         Ray newRay = new Ray(I + R * EPSILON, R);
         // update throughput
         Vector3 BRDF = material.albedo / PI;
-        Vector3 Ei = Sample(newRay, ref rng, depth + 1) * Vector3.Dot(ray.N, R); // irradiance
-        return PI * 2.0f * BRDF * Ei / survival;
+        // The slide's Ei = Sample(newRay) * dot(N, R) and PI * 2 * BRDF * Ei, with every factor but the
+        // recursive Sample multiplied before the call: on the way back up the recursion each level then
+        // waits for one product, not for a dot product, two products and a division.
+        Vector3 weight = PI * 2.0f * BRDF * Vector3.Dot(ray.N, R) / survival;
+        return weight * Sample(newRay, ref rng, depth + 1); // weight * radiance along R: the irradiance term
     }
 }

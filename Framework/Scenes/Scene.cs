@@ -152,7 +152,8 @@ public sealed class Scene
     private static void SetNormal(ref Ray ray, Vector3 geometric, Vector3 shading)
     {
         // Which side was hit is decided by the true surface; the normal the kernels see faces the ray.
-        ray.backFacing = Vector3.Dot(geometric, ray.D) > 0;
+        // Written out: Vector3.Dot compiles to dpps, whose latency is most of this method's on the machines measured.
+        ray.backFacing = geometric.X * ray.D.X + geometric.Y * ray.D.Y + geometric.Z * ray.D.Z > 0;
         ray.N = ray.backFacing ? -shading : shading;
     }
 
