@@ -265,8 +265,9 @@ internal sealed unsafe partial class Bvh
         {
             (OX, OY, OZ) = (Vector128.Create(O.X), Vector128.Create(O.Y), Vector128.Create(O.Z));
             (DX, DY, DZ) = (Vector128.Create(D.X), Vector128.Create(D.Y), Vector128.Create(D.Z));
-            float idx = 1f / D.X, idy = 1f / D.Y, idz = 1f / D.Z;
-            (IDX8, IDY8, IDZ8) = (Vector256.Create(idx), Vector256.Create(idy), Vector256.Create(idz));
+            // One division for the three components (the fourth lane, 1 / 0, is not used).
+            Vector128<float> inverse = Vector128<float>.One / D.AsVector128();
+            (IDX8, IDY8, IDZ8) = (Vector256.Create(inverse.GetElement(0)), Vector256.Create(inverse.GetElement(1)), Vector256.Create(inverse.GetElement(2)));
             (OX8, OY8, OZ8) = (Vector256.Create(O.X), Vector256.Create(O.Y), Vector256.Create(O.Z));
         }
     }

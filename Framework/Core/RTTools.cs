@@ -28,7 +28,7 @@ public static class RTTools
     public static Vector3 DiffuseReflection(Vector3 N, ref Rng rng)
     {
         float cosTheta = rng.RandomFloat();
-        float sinTheta = MathF.Sqrt(MathF.Max(0f, 1f - cosTheta * cosTheta));
+        float sinTheta = MathF.Sqrt(1f - cosTheta * cosTheta); // cosTheta < 1, so never negative
         (float sinPhi, float cosPhi) = SinCosOfTurns(rng.RandomFloat()); // phi = 2 pi r
         return ToWorld(new Vector3(sinTheta * cosPhi, sinTheta * sinPhi, cosTheta), N);
     }
@@ -167,7 +167,7 @@ public static class RTTools
     }
 
     /// <summary>The largest of a colour's three channels.</summary>
-    public static float MaxComponent(Vector3 c) => MathF.Max(c.X, MathF.Max(c.Y, c.Z));
+    public static float MaxComponent(Vector3 c) => float.MaxNative(c.X, float.MaxNative(c.Y, c.Z)); // the processor's max: no NaN handling to pay for
 
     /// <summary>The luminance of a linear sRGB colour (Rec. 709 weights).</summary>
     public static float Luminance(Vector3 c) => 0.2126f * c.X + 0.7152f * c.Y + 0.0722f * c.Z;

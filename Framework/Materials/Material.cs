@@ -36,6 +36,7 @@ public sealed class Material
     public float diffuseProbability => MathF.Max(0f, 1f - reflectivity - refractivity);
 
     /// <summary>Picks what the surface does for one uniform random number <paramref name="r"/> in [0, 1).</summary>
+    [System.Runtime.CompilerServices.MethodImpl(System.Runtime.CompilerServices.MethodImplOptions.AggressiveInlining)]
     public Lobe ChooseLobe(float r)
     {
         if (r < reflectivity) return Lobe.Mirror;
