@@ -106,8 +106,12 @@ public readonly struct CameraView
     }
 
     /// <summary>The ray through image position (<paramref name="x"/>, <paramref name="y"/>) in pixels from the top-left corner.</summary>
-    public Ray Generate(float x, float y) =>
-        new(position, Vector3.Normalize(topLeft + x * pixelRight + y * pixelDown), Ray.NoLimit);
+    public Ray Generate(float x, float y)
+    {
+        Vector3 d = topLeft + x * pixelRight + y * pixelDown;
+        // Normalised by hand: Vector3.Normalize's dot product (dpps) is slow on the machines measured.
+        return new(position, d / MathF.Sqrt(d.X * d.X + d.Y * d.Y + d.Z * d.Z), Ray.NoLimit);
+    }
 
     /// <summary>The ray through a uniformly jittered point of pixel (<paramref name="px"/>, <paramref name="py"/>).</summary>
     public Ray Generate(int px, int py, ref Rng rng)

@@ -1,4 +1,5 @@
 using System.Numerics;
+using System.Runtime.Intrinsics;
 using PathTracing.Imaging;
 
 namespace PathTracing.Rendering;
@@ -34,7 +35,8 @@ public sealed class Accumulator
     /// <summary>Adds one sample to pixel <paramref name="pixel"/> (y * Width + x). Each pixel is written by one thread at a time.</summary>
     public void Add(int pixel, Vector3 radiance)
     {
-        if (!float.IsFinite(radiance.X) || !float.IsFinite(radiance.Y) || !float.IsFinite(radiance.Z))
+        // One test for the three channels: a NaN or infinity has all exponent bits set (as float.IsFinite checks).
+        if (Vector128.EqualsAny(radiance.AsVector128() & Vector128.Create(0x7F800000).AsSingle(), Vector128.Create(0x7F800000).AsSingle()))
         {
             Interlocked.Increment(ref invalidSamples);
             return;

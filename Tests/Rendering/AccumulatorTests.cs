@@ -64,9 +64,17 @@ public class AccumulatorTests
         var a = new Accumulator(1, 1);
         a.Add(0, new Vector3(float.NaN, 0, 0));
         a.Add(0, new Vector3(float.PositiveInfinity));
-        a.CompleteFrame(2);
-        Assert.Equal(2, a.InvalidSamples);
+        a.Add(0, new Vector3(0, float.NegativeInfinity, 0));
+        a.Add(0, new Vector3(0, 0, float.NaN));
+        a.CompleteFrame(4);
+        Assert.Equal(4, a.InvalidSamples);
         Assert.Equal(Vector3.Zero, a.Average(0, 0));
+        // Large, tiny and negative values are finite: averaged, not counted.
+        var b = new Accumulator(1, 1);
+        b.Add(0, new Vector3(3e38f, float.Epsilon, -2f));
+        b.CompleteFrame(1);
+        Assert.Equal(0, b.InvalidSamples);
+        Assert.Equal(new Vector3(3e38f, float.Epsilon, -2f), b.Average(0, 0));
     }
 
     [Fact]
