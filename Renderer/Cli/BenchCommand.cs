@@ -7,12 +7,21 @@ using Spectre.Console;
 
 namespace PathTracing.Rendering.Cli;
 
-/// <summary>One kernel's measured speed: frames rendered in the measured time, and the samples and rays they took.</summary>
-internal sealed record BenchResult(string Kernel, int Frames, long Samples, long Rays, TimeSpan Elapsed, int Threads)
+/// <summary>
+/// One kernel's measured speed: frames rendered in the measured time, the samples and rays they took, and
+/// the processor time the process used meanwhile (<see cref="CpuTime"/>).
+/// </summary>
+internal sealed record BenchResult(string Kernel, int Frames, long Samples, long Rays, TimeSpan Elapsed, int Threads, TimeSpan CpuTime)
 {
     public double SamplesPerSecond => Samples / Elapsed.TotalSeconds;
     public double RaysPerSecond => Rays / Elapsed.TotalSeconds;
     public double RaysPerSecondPerCore => RaysPerSecond / Threads;
+    /// <summary>
+    /// Rays per second of processor time: per core, counting only the time the process ran. On a shared machine
+    /// whose host takes the cores away now and then, this is the renderer's own speed; wall-clock figures are
+    /// lower by the time the host took.
+    /// </summary>
+    public double RaysPerCpuSecond => CpuTime > TimeSpan.Zero ? Rays / CpuTime.TotalSeconds : double.NaN;
     public double MillisecondsPerFrame => Elapsed.TotalMilliseconds / Frames;
     public double FramesPerSecond => Frames / Elapsed.TotalSeconds;
 }
@@ -95,6 +104,7 @@ internal static class BenchCommand
 
         // The measured frames continue the same accumulation, as in the window; only the clock starts over.
         TimeSpan warmedUp = clock.Elapsed;
+        TimeSpan cpuBefore = Process.GetCurrentProcess().TotalProcessorTime;
         var measuring = Stopwatch.StartNew();
         long rays = 0;
         int frames = 0;
@@ -106,8 +116,9 @@ internal static class BenchCommand
                 $"{ProgressiveRender.MegaRaysPerSecond(rays, measuring.Elapsed):F1} Mrays/s");
         }
         while (measuring.Elapsed < measured && !cancel.IsCancellationRequested);
+        TimeSpan elapsed = measuring.Elapsed, cpu = Process.GetCurrentProcess().TotalProcessorTime - cpuBefore;
         long samples = (long)frames * settings.SamplesPerFrame * size.Width * size.Height;
-        return new BenchResult(name, frames, samples, rays, measuring.Elapsed, threadsUsed);
+        return new BenchResult(name, frames, samples, rays, elapsed, threadsUsed, cpu);
     }
 
     private static void WriteTable(CliContext context, string scene, ImageSize size, int threads, int samplesPerFrame,
@@ -128,13 +139,13 @@ internal static class BenchCommand
             .Title(Markup.Escape(string.Create(CultureInfo.InvariantCulture,
                 $"bench {scene} {size}, {threads} threads, {samplesPerFrame} spp/frame, {measured.TotalSeconds:0.###} s after {warmup.TotalSeconds:0.###} s warm-up")));
         table.AddColumn("kernel");
-        foreach (string column in new[] { "frames", "ms/frame", "frames/s", "Msamples/s", "Mrays/s", "Mrays/s/core", "rays/sample" })
+        foreach (string column in new[] { "frames", "ms/frame", "frames/s", "Msamples/s", "Mrays/s", "Mrays/s/core", "Mrays/CPU-s", "rays/sample" })
             table.AddColumn(new TableColumn(column).RightAligned());
         foreach (BenchResult r in results)
         {
             table.AddRow(Markup.Escape(r.Kernel), Number(r.Frames, "0"), Number(r.MillisecondsPerFrame, "0.0"), Number(r.FramesPerSecond, "0.00"),
                 Number(r.SamplesPerSecond / 1e6, "0.00"), Number(r.RaysPerSecond / 1e6, "0.00"), Number(r.RaysPerSecondPerCore / 1e6, "0.00"),
-                Number((double)r.Rays / r.Samples, "0.00"));
+                Number(r.RaysPerCpuSecond / 1e6, "0.00"), Number((double)r.Rays / r.Samples, "0.00"));
         }
         console.Write(table);
         context.Out.Flush();

@@ -8,7 +8,7 @@ public sealed class BenchCommandTests
     {
         CliRun run = CliRun.Of("bench", "--scene", "furnace", "--size", "8x8", "--seconds", "50ms", "--warmup", "10ms", "--all");
         Assert.True(run.ExitCode == 0, run.ToString());
-        foreach (string column in new[] { "ms/frame", "frames/s", "Msamples/s", "Mrays/s", "Mrays/s/core" })
+        foreach (string column in new[] { "ms/frame", "frames/s", "Msamples/s", "Mrays/s", "Mrays/s/core", "Mrays/CPU-s" })
             Assert.Contains(column, run.Out);
         foreach (string kernel in new[] { "method1", "method2", "pathtracer" })
             Assert.Contains($"| {kernel} ", run.Out);
