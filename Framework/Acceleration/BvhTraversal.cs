@@ -74,10 +74,10 @@ internal sealed unsafe partial class Bvh
     internal int PacketCount => packetCount;
 
     /// <summary>
-    /// Collapses the binary tree: a wide node takes a binary node's two children and keeps opening the
-    /// child with the largest surface (the one a ray is likeliest to enter) until it has eight. A ray
-    /// then tests eight boxes with one slab test instead of two with two. Each binary leaf becomes one
-    /// packet (or a run of them), laid out in the order the collapse meets them.
+    /// Collapses the binary tree into wide nodes of up to eight children, choosing for each binary node which
+    /// of its descendants become the wide node's children by the surface area heuristic (see
+    /// <see cref="PlanCollapse"/>). A ray then tests eight boxes with one slab test instead of two with two.
+    /// Each binary leaf becomes one packet (or a run of them), laid out in the order the collapse meets them.
     /// </summary>
     private void BuildWide()
     {
@@ -99,7 +99,91 @@ internal sealed unsafe partial class Bvh
         }
         wideNodes = Allocate<WideNode>(Math.Max(1, inner), out wideMemory);
         packets = Allocate<PrimitivePacket>(packetsNeeded, out packetMemory);
-        if (Primitives.Length > 0) AddWide(0);
+        if (Primitives.Length > 0)
+        {
+            PlanCollapse();
+            AddWide(0);
+        }
+        collapseCost = [];
+        collapseSplit = [];
+    }
+
+    // The collapse plan, per binary node n and number of slots k = 1..8 (index 8 n + k - 1): the least SAH cost
+    // of the subtree of n in at most k child slots of a wide node, and how: -1 as one slot (a leaf, or a wide
+    // node of its own), j > 0 as j slots for the left child's subtree and k - j for the right's.
+    private float[] collapseCost = [];
+    private sbyte[] collapseSplit = [];
+
+    /// <summary>
+    /// The surface area heuristic's best collapse, by dynamic programming from the leaves up (after Ylitie,
+    /// Karras and Laine, "Efficient incoherent ray traversal on GPUs through compressed wide BVHs", 2017,
+    /// without their re-splitting of leaves). A child slot is a leaf, tested when the ray enters its box
+    /// (cost: its packets times <see cref="IntersectionCost"/>, times its box's area), or a wide node, whose own
+    /// box test costs <see cref="TraversalCost"/> times its area plus the best use of its eight slots. Opening
+    /// the largest child first, as before, left half the slots empty near the leaves: twice the nodes.
+    /// </summary>
+    private void PlanCollapse()
+    {
+        const int W = WideNode.Width;
+        collapseCost = GC.AllocateUninitializedArray<float>(W * NodeCount);
+        collapseSplit = GC.AllocateUninitializedArray<sbyte>(W * NodeCount);
+        // Children are made after their parents, so from the last node back every child is planned first.
+        for (int n = NodeCount - 1; n >= 0; n--)
+        {
+            ref BvhNode node = ref Nodes[n];
+            float area = HalfArea(node.Min.AsVector128(), node.Max.AsVector128());
+            int o = W * n;
+            if (node.IsLeaf)
+            {
+                float leafCost = IntersectionCost * Packets(node.Count) * area;
+                for (int k = 0; k < W; k++)
+                {
+                    collapseCost[o + k] = leafCost;
+                    collapseSplit[o + k] = -1;
+                }
+                continue;
+            }
+            int l = W * node.LeftFirst, r = W * (node.LeftFirst + 1);
+            // As a wide node of its own: its box test, then its eight slots shared between the two children.
+            float own = float.PositiveInfinity;
+            for (int j = 1; j < W; j++)
+            {
+                float cost = collapseCost[l + j - 1] + collapseCost[r + W - j - 1];
+                if (cost < own) own = cost;
+            }
+            own += TraversalCost * area;
+            collapseCost[o] = own;
+            collapseSplit[o] = -1;
+            for (int k = 2; k <= W; k++)
+            {
+                float best = own;
+                sbyte how = -1;
+                for (int j = 1; j < k; j++)
+                {
+                    float cost = collapseCost[l + j - 1] + collapseCost[r + k - j - 1];
+                    if (cost < best)
+                    {
+                        best = cost;
+                        how = (sbyte)j;
+                    }
+                }
+                collapseCost[o + k - 1] = best;
+                collapseSplit[o + k - 1] = how;
+            }
+        }
+    }
+
+    /// <summary>The children of a wide node for binary node <paramref name="n"/> given <paramref name="k"/> slots, by the plan.</summary>
+    private void CollectSlots(int n, int k, Span<int> slots, ref int count)
+    {
+        sbyte how = collapseSplit[WideNode.Width * n + k - 1];
+        if (how < 0)
+        {
+            slots[count++] = n;
+            return;
+        }
+        CollectSlots(Nodes[n].LeftFirst, how, slots, ref count);
+        CollectSlots(Nodes[n].LeftFirst + 1, k - how, slots, ref count);
     }
 
     /// <summary>Pinned memory for <paramref name="count"/> items, aligned to 128 bytes.</summary>
@@ -118,28 +202,14 @@ internal sealed unsafe partial class Bvh
         if (Nodes[binaryIndex].IsLeaf) open[count++] = binaryIndex;
         else
         {
-            open[count++] = Nodes[binaryIndex].LeftFirst;
-            open[count++] = Nodes[binaryIndex].LeftFirst + 1;
-        }
-        while (count < WideNode.Width)
-        {
-            int best = -1;
-            float bestArea = float.NegativeInfinity;
-            for (int i = 0; i < count; i++)
-            {
-                ref BvhNode c = ref Nodes[open[i]];
-                if (c.IsLeaf) continue;
-                float area = HalfArea(c.Min.AsVector128(), c.Max.AsVector128());
-                if (area > bestArea)
-                {
-                    bestArea = area;
-                    best = i;
-                }
-            }
-            if (best < 0) break;
-            int opened = open[best];
-            open[best] = Nodes[opened].LeftFirst;
-            open[count++] = Nodes[opened].LeftFirst + 1;
+            // The node's eight slots as the plan shares them between its two children.
+            int best = 1;
+            int l = WideNode.Width * Nodes[binaryIndex].LeftFirst, r = l + WideNode.Width;
+            for (int j = 2; j < WideNode.Width; j++)
+                if (collapseCost[l + j - 1] + collapseCost[r + WideNode.Width - j - 1] < collapseCost[l + best - 1] + collapseCost[r + WideNode.Width - best - 1])
+                    best = j;
+            CollectSlots(Nodes[binaryIndex].LeftFirst, best, open, ref count);
+            CollectSlots(Nodes[binaryIndex].LeftFirst + 1, WideNode.Width - best, open, ref count);
         }
         int index = WideNodeCount++;
         WideNode node = default;
