@@ -29,7 +29,7 @@ internal sealed unsafe partial class Bvh
     /// <summary>Deep enough for any tree this builder makes: a split always separates centroids.</summary>
     internal const int StackSize = 64;
 
-    internal readonly BvhNode[] Nodes;
+    internal BvhNode[] Nodes;
     internal int NodeCount;
     /// <summary>The primitives in leaf order.</summary>
     internal readonly Primitive[] Primitives;
@@ -64,8 +64,10 @@ internal sealed unsafe partial class Bvh
         Primitives = GC.AllocateUninitializedArray<Primitive>(n);
         for (int i = 0; i < n; i++) Primitives[i] = primitives[Order[i]];
         BuildWide();
-        // Build data only: let it go with the build.
+        // Build data only: let it go with the build. The binary nodes are kept for the structural tests, trimmed
+        // from the 2n - 1 reserved to those made.
         boxMin = boxMax = [];
+        Array.Resize(ref Nodes, Math.Max(1, NodeCount));
     }
 
     public int Depth { get; private set; }
