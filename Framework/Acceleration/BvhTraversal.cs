@@ -65,7 +65,6 @@ internal sealed unsafe partial class Bvh
     private WideNode* wideNodes;
     private PrimitivePacket* packets;
     private int packetCount;
-    public static long StatNodes, StatPackets;
 
     /// <summary>Number of 8-wide nodes.</summary>
     internal int WideNodeCount { get; private set; }
@@ -81,29 +80,22 @@ internal sealed unsafe partial class Bvh
     /// </summary>
     private void BuildWide()
     {
-        // Sized exactly before they are filled: each wide node takes at least one inner binary node, and a
-        // leaf makes a packet per four flat primitives and one per four spheres.
-        int inner = 0, packetsNeeded = 0;
+        // Sized exactly before they are filled: the wide nodes by the collapse plan, and the packets at one per
+        // four flat primitives and one per four spheres of each leaf.
+        int packetsNeeded = 0;
         for (int i = 0; i < NodeCount; i++)
         {
             ref BvhNode node = ref Nodes[i];
-            if (!node.IsLeaf)
-            {
-                inner++;
-                continue;
-            }
+            if (!node.IsLeaf) continue;
             int spheres = 0;
             for (int p = node.LeftFirst; p < node.LeftFirst + node.Count; p++)
                 if (Primitives[p].Kind == PrimitiveKind.Sphere) spheres++;
             packetsNeeded += Packets(node.Count - spheres) + Packets(spheres);
         }
-        wideNodes = Allocate<WideNode>(Math.Max(1, inner), out wideMemory);
+        if (Primitives.Length > 0) PlanCollapse();
+        wideNodes = Allocate<WideNode>(Primitives.Length > 0 ? CountWide(0) : 1, out wideMemory);
         packets = Allocate<PrimitivePacket>(packetsNeeded, out packetMemory);
-        if (Primitives.Length > 0)
-        {
-            PlanCollapse();
-            AddWide(0);
-        }
+        if (Primitives.Length > 0) AddWide(0);
         collapseCost = [];
         collapseSplit = [];
     }
@@ -173,6 +165,35 @@ internal sealed unsafe partial class Bvh
         }
     }
 
+    /// <summary>How many wide nodes the plan makes for the subtree of binary node <paramref name="binaryIndex"/>.</summary>
+    private int CountWide(int binaryIndex)
+    {
+        Span<int> slots = stackalloc int[WideNode.Width];
+        int count = Slots(binaryIndex, slots), wide = 1;
+        for (int i = 0; i < count; i++)
+            if (!Nodes[slots[i]].IsLeaf) wide += CountWide(slots[i]);
+        return wide;
+    }
+
+    /// <summary>The binary nodes that become the children of the wide node made for binary node <paramref name="binaryIndex"/>.</summary>
+    private int Slots(int binaryIndex, Span<int> slots)
+    {
+        int count = 0;
+        if (Nodes[binaryIndex].IsLeaf) slots[count++] = binaryIndex;
+        else
+        {
+            // The node's eight slots as the plan shares them between its two children.
+            int best = 1;
+            int l = WideNode.Width * Nodes[binaryIndex].LeftFirst, r = l + WideNode.Width;
+            for (int j = 2; j < WideNode.Width; j++)
+                if (collapseCost[l + j - 1] + collapseCost[r + WideNode.Width - j - 1] < collapseCost[l + best - 1] + collapseCost[r + WideNode.Width - best - 1])
+                    best = j;
+            CollectSlots(Nodes[binaryIndex].LeftFirst, best, slots, ref count);
+            CollectSlots(Nodes[binaryIndex].LeftFirst + 1, WideNode.Width - best, slots, ref count);
+        }
+        return count;
+    }
+
     /// <summary>The children of a wide node for binary node <paramref name="n"/> given <paramref name="k"/> slots, by the plan.</summary>
     private void CollectSlots(int n, int k, Span<int> slots, ref int count)
     {
@@ -190,7 +211,10 @@ internal sealed unsafe partial class Bvh
     private static T* Allocate<T>(int count, out byte[] memory) where T : unmanaged
     {
         const int Alignment = 128;
-        memory = GC.AllocateUninitializedArray<byte>(count * sizeof(T) + Alignment, pinned: true);
+        long bytes = (long)count * sizeof(T) + Alignment;
+        if (bytes > Array.MaxLength)
+            throw new InvalidOperationException($"the scene is too large for one BVH: {count:N0} {typeof(T).Name}s would take {bytes / (1L << 30)} GiB, more than an array may hold");
+        memory = GC.AllocateUninitializedArray<byte>((int)bytes, pinned: true);
         nuint start = (nuint)Unsafe.AsPointer(ref MemoryMarshal.GetArrayDataReference(memory));
         return (T*)((start + Alignment - 1) & ~(nuint)(Alignment - 1));
     }
@@ -198,19 +222,7 @@ internal sealed unsafe partial class Bvh
     private int AddWide(int binaryIndex)
     {
         Span<int> open = stackalloc int[WideNode.Width];
-        int count = 0;
-        if (Nodes[binaryIndex].IsLeaf) open[count++] = binaryIndex;
-        else
-        {
-            // The node's eight slots as the plan shares them between its two children.
-            int best = 1;
-            int l = WideNode.Width * Nodes[binaryIndex].LeftFirst, r = l + WideNode.Width;
-            for (int j = 2; j < WideNode.Width; j++)
-                if (collapseCost[l + j - 1] + collapseCost[r + WideNode.Width - j - 1] < collapseCost[l + best - 1] + collapseCost[r + WideNode.Width - best - 1])
-                    best = j;
-            CollectSlots(Nodes[binaryIndex].LeftFirst, best, open, ref count);
-            CollectSlots(Nodes[binaryIndex].LeftFirst + 1, WideNode.Width - best, open, ref count);
-        }
+        int count = Slots(binaryIndex, open);
         int index = WideNodeCount++;
         WideNode node = default;
         const int W = WideNode.Width;
@@ -319,7 +331,10 @@ internal sealed unsafe partial class Bvh
         n = Vector256.MaxNative(n, Vector256.MinNative(tz1, tz2));
         f = Vector256.MinNative(f, Vector256.MaxNative(tz1, tz2));
         n = Vector256.MaxNative(n, Vector256<float>.Zero);
-        f = Vector256.MinNative(f, Vector256.Create(tMax));
+        // The exit distance made larger by 1 + 2 gamma(3) (Ize, "Robust BVH ray traversal", 2013): (p - O) / D is
+        // rounded, and a box of no thickness (a wall, a floor mesh) otherwise lets rays aimed at its edges slip
+        // between the rounded entry and exit of one slab and miss hits a loop over its triangles finds.
+        f = Vector256.MinNative(f * Vector256.Create(1.00000036f), Vector256.Create(tMax));
         near = n;
         return Vector256.LessThanOrEqual(n, f).ExtractMostSignificantBits() & node->ChildMask;
     }
@@ -495,8 +510,10 @@ internal sealed unsafe partial class Bvh
         [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public readonly bool Report(ref Ray ray)
         {
-            // On a tie the lowest lane.
-            int lane = BitOperations.TrailingZeroCount(Vector128.Equals(T, Nearest()).ExtractMostSignificantBits());
+            // On a tie the lowest lane. None when the ray came with a NaN for its length.
+            uint nearest = Vector128.Equals(T, Nearest()).ExtractMostSignificantBits();
+            if (nearest == 0) return false;
+            int lane = BitOperations.TrailingZeroCount(nearest);
             int prim = Prim.GetElement(lane);
             if (prim < 0) return false;
             ray.t = T.GetElement(lane);

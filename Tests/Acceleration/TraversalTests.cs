@@ -198,6 +198,67 @@ public class TraversalTests
         Assert.True(hits > 400, $"only {hits} hits");
     }
 
+    /// <summary>
+    /// A floor mesh (a grid of triangles in one plane, boxes of no thickness) and rays aimed at its edges and
+    /// corners from near and far: the slab test's rounding must not let a ray slip between the triangles it
+    /// hits. Before the exit distance was widened by 1 + 2 gamma(3), up to one ray in five aimed at an edge of
+    /// the floor at y = 0 missed (Ize, "Robust BVH ray traversal"); every hit must now be found.
+    /// </summary>
+    [Theory]
+    [InlineData(0f, 1f)]
+    [InlineData(0f, 10f)]
+    [InlineData(0f, 100f)]
+    [InlineData(0.7f, 1f)]
+    [InlineData(0.7f, 100f)]
+    public void RaysAtTheEdgesOfAFloorMeshMatchBruteForce(float height, float distance)
+    {
+        const int N = 16;
+        var grid = new List<Primitive>();
+        for (int i = 0; i < N; i++)
+        {
+            for (int j = 0; j < N; j++)
+            {
+                Vector3 a = new(i / (float)N, height, j / (float)N), b = new((i + 1) / (float)N, height, j / (float)N);
+                Vector3 c = new(i / (float)N, height, (j + 1) / (float)N), d = new((i + 1) / (float)N, height, (j + 1) / (float)N);
+                grid.Add(Primitive.Triangle(a, b, d));
+                grid.Add(Primitive.Triangle(a, d, c));
+            }
+        }
+        var bvh = new Bvh(grid.ToArray());
+        var rng = new Rng(11UL);
+        int hits = 0;
+        for (int r = 0; r < 20_000; r++)
+        {
+            // A grid corner, or a point on an edge between two triangles' rows or columns.
+            Vector3 target = new((1 + rng.NextInt(N - 1)) / (float)N, height, (1 + rng.NextInt(N - 1)) / (float)N);
+            switch (rng.NextInt(3))
+            {
+                case 1: target.X += rng.RandomFloat() / N; break;
+                case 2: target.Z += rng.RandomFloat() / N; break;
+            }
+            Vector3 from = target + distance * Vector3.Normalize(new Vector3(rng.RandomFloat() - 0.5f, 0.2f + rng.RandomFloat(), rng.RandomFloat() - 0.5f));
+            var ray = new Ray(from, Vector3.Normalize(target - from));
+            Ray expected = ray;
+            BruteForceNearest(bvh.Primitives, ref expected);
+            bool found = expected.primIdx >= 0;
+            if (found) hits++;
+            Assert.True(bvh.Intersect(ref ray) == found, $"ray {r} ({ray.O} -> {ray.D}): BVH hit {!found}, brute force {found} at {expected.t}");
+            Assert.True(bvh.IsOccluded(ray.O, ray.D, Ray.NoLimit) == found, $"ray {r}: IsOccluded {!found}, brute force {found}");
+        }
+        Assert.True(hits > 19_000, $"only {hits} of 20,000 rays aimed at the grid hit it");
+    }
+
+    /// <summary>A ray whose length is NaN (a kernel's bug) hits nothing, rather than throwing from inside the traversal.</summary>
+    [Fact]
+    public void A_ray_of_NaN_length_hits_nothing()
+    {
+        var rng = new Rng(5UL);
+        var bvh = new Bvh(RandomSoup(ref rng, 100));
+        var ray = new Ray(new Vector3(0.5f), Vector3.UnitX, float.NaN);
+        Assert.False(bvh.Intersect(ref ray));
+        Assert.False(bvh.IsOccluded(ray.O, ray.D, float.NaN));
+    }
+
     private static float Component(Vector3 v, int axis) => axis switch { 0 => v.X, 1 => v.Y, _ => v.Z };
 
     [Fact]
