@@ -482,7 +482,13 @@ internal sealed unsafe partial class Bvh
             // Next: the nearest waiting node that a hit found since has not put out of reach.
             do
             {
-                if (sp == 0) return best.Report(ref ray);
+                if (sp == 0)
+                {
+                    bool hit = best.Report(ref ray);
+                    // The nodes and packets are read through pointers into arrays only this object holds.
+                    GC.KeepAlive(this);
+                    return hit;
+                }
                 sp--;
             } while (stackNear[sp] > tBest);
             code = stack[sp];
@@ -566,6 +572,15 @@ internal sealed unsafe partial class Bvh
 
     /// <summary>True when any primitive lies on the ray closer than <paramref name="tMax"/> (early exit: shadow rays).</summary>
     internal bool IsOccluded(Vector3 O, Vector3 D, float tMax)
+    {
+        bool occluded = IsOccludedInTree(O, D, tMax);
+        // The nodes and packets are read through pointers into arrays only this object holds.
+        GC.KeepAlive(this);
+        return occluded;
+    }
+
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private bool IsOccludedInTree(Vector3 O, Vector3 D, float tMax)
     {
         if (packetCount == 0) return false;
         var lanes = new RayLanes(O, D);
