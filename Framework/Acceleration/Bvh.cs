@@ -17,8 +17,8 @@ internal struct BvhNode
 
 /// <summary>
 /// A bounding volume hierarchy over primitives, built top-down with the surface area heuristic
-/// evaluated over binned centroids, pricing a leaf by the four-lane packets it fills. The binary tree built here is then collapsed into an 8-wide tree
-/// for traversal (BvhTraversal.cs).
+/// evaluated over binned centroids, pricing a leaf by the four-lane packets it fills. The binary tree
+/// built here is then collapsed into an 8-wide tree for traversal (BvhTraversal.cs).
 /// </summary>
 internal sealed unsafe partial class Bvh
 {
@@ -194,7 +194,7 @@ internal sealed unsafe partial class Bvh
         for (int i = node.LeftFirst, end = node.LeftFirst + node.Count; i < end; i++)
         {
             Vector128<float> lo = boxMin[i], hi = boxMax[i];
-            Vector128<int> b = BinsOf((lo + hi) * 0.5f, centroidMin, scale) + axisOffset;
+            Vector128<int> b = BinsOf(Centroid(i), centroidMin, scale) + axisOffset;
             for (int axis = 0; axis < 3; axis++)
             {
                 int k = b.GetElement(axis);

@@ -97,14 +97,15 @@ internal sealed unsafe partial class Bvh
         packets = Allocate<PrimitivePacket>(packetsNeeded, out packetMemory);
         if (Primitives.Length > 0) AddWide(0);
         collapseCost = [];
-        collapseSplit = [];
+        collapseSplit = collapseOwnSplit = [];
     }
 
     // The collapse plan, per binary node n and number of slots k = 1..8 (index 8 n + k - 1): the least SAH cost
     // of the subtree of n in at most k child slots of a wide node, and how: -1 as one slot (a leaf, or a wide
-    // node of its own), j > 0 as j slots for the left child's subtree and k - j for the right's.
+    // node of its own), j > 0 as j slots for the left child's subtree and k - j for the right's. And per inner
+    // node, how the eight slots of the wide node made for it are shared between its two children.
     private float[] collapseCost = [];
-    private sbyte[] collapseSplit = [];
+    private sbyte[] collapseSplit = [], collapseOwnSplit = [];
 
     /// <summary>
     /// The surface area heuristic's best collapse, by dynamic programming from the leaves up (after Ylitie,
@@ -119,6 +120,7 @@ internal sealed unsafe partial class Bvh
         const int W = WideNode.Width;
         collapseCost = GC.AllocateUninitializedArray<float>(W * NodeCount);
         collapseSplit = GC.AllocateUninitializedArray<sbyte>(W * NodeCount);
+        collapseOwnSplit = GC.AllocateUninitializedArray<sbyte>(NodeCount);
         // Children are made after their parents, so from the last node back every child is planned first.
         for (int n = NodeCount - 1; n >= 0; n--)
         {
@@ -137,11 +139,17 @@ internal sealed unsafe partial class Bvh
             }
             int l = W * node.LeftFirst, r = W * (node.LeftFirst + 1);
             // As a wide node of its own: its box test, then its eight slots shared between the two children.
+            // (The first share stands when every cost is infinite: boxes whose area overflows a float.)
             float own = float.PositiveInfinity;
+            collapseOwnSplit[n] = 1;
             for (int j = 1; j < W; j++)
             {
                 float cost = collapseCost[l + j - 1] + collapseCost[r + W - j - 1];
-                if (cost < own) own = cost;
+                if (cost < own)
+                {
+                    own = cost;
+                    collapseOwnSplit[n] = (sbyte)j;
+                }
             }
             own += TraversalCost * area;
             collapseCost[o] = own;
@@ -182,14 +190,9 @@ internal sealed unsafe partial class Bvh
         if (Nodes[binaryIndex].IsLeaf) slots[count++] = binaryIndex;
         else
         {
-            // The node's eight slots as the plan shares them between its two children.
-            int best = 1;
-            int l = WideNode.Width * Nodes[binaryIndex].LeftFirst, r = l + WideNode.Width;
-            for (int j = 2; j < WideNode.Width; j++)
-                if (collapseCost[l + j - 1] + collapseCost[r + WideNode.Width - j - 1] < collapseCost[l + best - 1] + collapseCost[r + WideNode.Width - best - 1])
-                    best = j;
-            CollectSlots(Nodes[binaryIndex].LeftFirst, best, slots, ref count);
-            CollectSlots(Nodes[binaryIndex].LeftFirst + 1, WideNode.Width - best, slots, ref count);
+            int left = collapseOwnSplit[binaryIndex];
+            CollectSlots(Nodes[binaryIndex].LeftFirst, left, slots, ref count);
+            CollectSlots(Nodes[binaryIndex].LeftFirst + 1, WideNode.Width - left, slots, ref count);
         }
         return count;
     }
@@ -339,16 +342,22 @@ internal sealed unsafe partial class Bvh
         return Vector256.LessThanOrEqual(n, f).ExtractMostSignificantBits() & node->ChildMask;
     }
 
-    /// <summary>A ray's origin, direction and inverse direction, each broadcast to four lanes (packets) and eight (nodes).</summary>
+    /// <summary>
+    /// A ray's origin and inverse direction broadcast to eight lanes (nodes), its direction to four (packets);
+    /// the packets' four-lane origin is the lower half of the eight-lane one.
+    /// </summary>
     private readonly struct RayLanes
     {
-        public readonly Vector128<float> OX, OY, OZ, DX, DY, DZ;
+        public readonly Vector128<float> DX, DY, DZ;
         public readonly Vector256<float> OX8, OY8, OZ8, IDX8, IDY8, IDZ8;
+
+        public Vector128<float> OX => OX8.GetLower();
+        public Vector128<float> OY => OY8.GetLower();
+        public Vector128<float> OZ => OZ8.GetLower();
 
         [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public RayLanes(Vector3 O, Vector3 D)
         {
-            (OX, OY, OZ) = (Vector128.Create(O.X), Vector128.Create(O.Y), Vector128.Create(O.Z));
             (DX, DY, DZ) = (Vector128.Create(D.X), Vector128.Create(D.Y), Vector128.Create(D.Z));
             // One division for the three components (the fourth lane, 1 / 0, is not used).
             Vector128<float> inverse = Vector128<float>.One / D.AsVector128();
@@ -416,6 +425,15 @@ internal sealed unsafe partial class Bvh
     /// </remarks>
     internal bool Intersect(ref Ray ray)
     {
+        bool hit = IntersectTree(ref ray);
+        // The nodes and packets are read through pointers into arrays only this object holds.
+        GC.KeepAlive(this);
+        return hit;
+    }
+
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private bool IntersectTree(ref Ray ray)
+    {
         if (packetCount == 0) return false;
         var lanes = new RayLanes(ray.O, ray.D);
         // Raw stacks: their depth is bounded by WideStackSize (see there), and the loop indexes them often.
@@ -482,13 +500,7 @@ internal sealed unsafe partial class Bvh
             // Next: the nearest waiting node that a hit found since has not put out of reach.
             do
             {
-                if (sp == 0)
-                {
-                    bool hit = best.Report(ref ray);
-                    // The nodes and packets are read through pointers into arrays only this object holds.
-                    GC.KeepAlive(this);
-                    return hit;
-                }
+                if (sp == 0) return best.Report(ref ray);
                 sp--;
             } while (stackNear[sp] > tBest);
             code = stack[sp];
@@ -530,26 +542,28 @@ internal sealed unsafe partial class Bvh
         }
     }
 
+    /// <summary>Each lane's distance to a packet of either kind (see <see cref="IntersectPacket"/>); a sphere's u and v are 0.</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static Vector128<float> IntersectAnyPacket(PrimitivePacket* packet, in RayLanes lanes, float tMax, out Vector128<float> u, out Vector128<float> v)
+    {
+        if ((packet->Flags & PrimitivePacket.Spheres) == 0) return IntersectPacket(packet, in lanes, tMax, out u, out v);
+        u = v = Vector128<float>.Zero;
+        return IntersectSpherePacket(packet, in lanes, tMax);
+    }
+
     /// <summary>Tests a leaf's packets, keeping each lane's nearest hit in <paramref name="best"/>.</summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     private static void IntersectLeaf(PrimitivePacket* packet, in RayLanes lanes, float tMax, ref Hit best)
     {
         while (true)
         {
-            int flags = packet->Flags;
-            Vector128<float> t, u, v;
-            if ((flags & PrimitivePacket.Spheres) == 0) t = IntersectPacket(packet, in lanes, tMax, out u, out v);
-            else
-            {
-                t = IntersectSpherePacket(packet, in lanes, tMax);
-                u = v = Vector128<float>.Zero;
-            }
+            Vector128<float> t = IntersectAnyPacket(packet, in lanes, tMax, out Vector128<float> u, out Vector128<float> v);
             Vector128<float> nearer = Vector128.LessThan(t, best.T);
             best.T = Vector128.ConditionalSelect(nearer, t, best.T);
             best.U = Vector128.ConditionalSelect(nearer, u, best.U);
             best.V = Vector128.ConditionalSelect(nearer, v, best.V);
             best.Prim = Vector128.ConditionalSelect(nearer.AsInt32(), Vector128.Create(packet->First) + Vector128.Create(0, 1, 2, 3), best.Prim);
-            if ((flags & PrimitivePacket.MoreFollows) == 0) return;
+            if ((packet->Flags & PrimitivePacket.MoreFollows) == 0) return;
             packet++;
         }
     }
@@ -560,12 +574,9 @@ internal sealed unsafe partial class Bvh
     {
         while (true)
         {
-            int flags = packet->Flags;
-            Vector128<float> t = (flags & PrimitivePacket.Spheres) == 0
-                ? IntersectPacket(packet, in lanes, tMax, out _, out _)
-                : IntersectSpherePacket(packet, in lanes, tMax);
+            Vector128<float> t = IntersectAnyPacket(packet, in lanes, tMax, out _, out _);
             if (Vector128.LessThan(t, Vector128.Create(tMax)).ExtractMostSignificantBits() != 0) return true;
-            if ((flags & PrimitivePacket.MoreFollows) == 0) return false;
+            if ((packet->Flags & PrimitivePacket.MoreFollows) == 0) return false;
             packet++;
         }
     }
