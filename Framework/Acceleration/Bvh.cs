@@ -17,13 +17,13 @@ internal struct BvhNode
 
 /// <summary>
 /// A bounding volume hierarchy over primitives, built top-down with the surface area heuristic
-/// evaluated over binned centroids, pricing a leaf by the four-lane packets it fills. The binary tree
+/// evaluated over binned centroids, pricing a leaf by the eight-lane packets it fills. The binary tree
 /// built here is then collapsed into an 8-wide tree for traversal (BvhTraversal.cs).
 /// </summary>
 internal sealed unsafe partial class Bvh
 {
     private const int Bins = 12;
-    private const int MaxLeafSize = 4;
+    private const int MaxLeafSize = PrimitivePacket.Width;
     private const float TraversalCost = 1f;
     private const float IntersectionCost = 4f;
     /// <summary>Deep enough for any tree this builder makes: a split always separates centroids.</summary>
@@ -253,8 +253,8 @@ internal sealed unsafe partial class Bvh
         return best;
     }
 
-    /// <summary>How many four-lane packets <paramref name="count"/> primitives fill: a leaf costs one SIMD test per packet, not one per primitive.</summary>
-    private static int Packets(int count) => (count + 3) >> 2;
+    /// <summary>How many packets (<see cref="PrimitivePacket.Width"/> lanes) <paramref name="count"/> primitives fill: a leaf costs one SIMD test per packet, not one per primitive.</summary>
+    private static int Packets(int count) => (count + PrimitivePacket.Width - 1) / PrimitivePacket.Width;
 
     private static float HalfArea(Vector128<float> min, Vector128<float> max)
     {

@@ -29,25 +29,27 @@ internal struct WideNode
 }
 
 /// <summary>
-/// Up to four primitives of a leaf side by side, one per lane, so one SIMD test covers all four:
+/// Up to eight primitives of a leaf side by side, one per lane, so one SIMD test covers all eight:
 /// <see cref="Primitive"/>'s layout turned on its side. A flat packet holds triangles and quads, corner A
 /// and edges E1, E2, tested by Moeller-Trumbore; an unused lane has zero edges, which the test rejects
 /// (zero determinant). A sphere packet (<see cref="Spheres"/>) holds centres in A and squared radii in
-/// E1X; an unused lane has radius squared -1, which no ray meets. 160 bytes.
+/// E1X; an unused lane has radius squared -1, which no ray meets. 320 bytes.
 /// </summary>
+[StructLayout(LayoutKind.Sequential, Size = 320)]
 internal struct PrimitivePacket
 {
-    public Vector128<float> AX, AY, AZ, E1X, E1Y, E1Z, E2X, E2Y, E2Z;
+    public const int Width = 8;
+
+    public Vector256<float> AX, AY, AZ, E1X, E1Y, E1Z, E2X, E2Y, E2Z;
     /// <summary>The leaf-order index of lane 0's primitive (lane i holds <c>First + i</c>).</summary>
     public int First;
-    /// <summary>Bits 0-3: lanes holding a quad (tested with v &lt;= 1, not u + v &lt;= 1); <see cref="Spheres"/>; <see cref="MoreFollows"/>.</summary>
+    /// <summary>Bits 0-7: lanes holding a quad (tested with v &lt;= 1, not u + v &lt;= 1); <see cref="Spheres"/>; <see cref="MoreFollows"/>.</summary>
     public int Flags;
-    private long padding;
 
     /// <summary>Set on a packet of spheres.</summary>
-    public const int Spheres = 1 << 4;
-    /// <summary>Set when the leaf goes on in the next packet (only leaves of more than four primitives, which only degenerate input makes).</summary>
-    public const int MoreFollows = 1 << 8;
+    public const int Spheres = 1 << 8;
+    /// <summary>Set when the leaf goes on in the next packet (only leaves of more than eight primitives, which only degenerate input makes).</summary>
+    public const int MoreFollows = 1 << 9;
 }
 
 internal sealed unsafe partial class Bvh
@@ -81,7 +83,7 @@ internal sealed unsafe partial class Bvh
     private void BuildWide()
     {
         // Sized exactly before they are filled: the wide nodes by the collapse plan, and the packets at one per
-        // four flat primitives and one per four spheres of each leaf.
+        // eight flat primitives and one per eight spheres of each leaf.
         int packetsNeeded = 0;
         for (int i = 0; i < NodeCount; i++)
         {
@@ -256,7 +258,7 @@ internal sealed unsafe partial class Bvh
     }
 
     /// <summary>
-    /// Turns a binary leaf into packets of four, flat primitives first and spheres after them (reordering
+    /// Turns a binary leaf into packets of eight, flat primitives first and spheres after them (reordering
     /// the leaf's primitives so), and returns the first packet.
     /// </summary>
     private int AddPackets(in BvhNode leaf)
@@ -280,27 +282,28 @@ internal sealed unsafe partial class Bvh
         for (int start = leaf.LeftFirst; start < end;)
         {
             bool spheres = start >= flat;
-            int stop = Math.Min(start + 4, spheres ? end : flat);
+            const int W = PrimitivePacket.Width;
+            int stop = Math.Min(start + W, spheres ? end : flat);
             PrimitivePacket packet = default;
             float* lanes = (float*)&packet;
             packet.First = start;
             if (spheres)
             {
                 packet.Flags = PrimitivePacket.Spheres;
-                for (int lane = 0; lane < 4; lane++) lanes[12 + lane] = -1;
+                for (int lane = 0; lane < W; lane++) lanes[3 * W + lane] = -1;
             }
             for (int lane = 0; lane < stop - start; lane++)
             {
                 ref Primitive p = ref Primitives[start + lane];
-                (lanes[lane], lanes[4 + lane], lanes[8 + lane]) = (p.A.X, p.A.Y, p.A.Z);
+                (lanes[lane], lanes[W + lane], lanes[2 * W + lane]) = (p.A.X, p.A.Y, p.A.Z);
                 if (spheres)
                 {
-                    lanes[12 + lane] = p.RadiusSquared;
+                    lanes[3 * W + lane] = p.RadiusSquared;
                     continue;
                 }
                 if (p.Kind == PrimitiveKind.Quad) packet.Flags |= 1 << lane;
-                (lanes[12 + lane], lanes[16 + lane], lanes[20 + lane]) = (p.E1.X, p.E1.Y, p.E1.Z);
-                (lanes[24 + lane], lanes[28 + lane], lanes[32 + lane]) = (p.E2.X, p.E2.Y, p.E2.Z);
+                (lanes[3 * W + lane], lanes[4 * W + lane], lanes[5 * W + lane]) = (p.E1.X, p.E1.Y, p.E1.Z);
+                (lanes[6 * W + lane], lanes[7 * W + lane], lanes[8 * W + lane]) = (p.E2.X, p.E2.Y, p.E2.Z);
             }
             if (stop < end) packet.Flags |= PrimitivePacket.MoreFollows;
             packets[packetCount++] = packet;
@@ -325,12 +328,12 @@ internal sealed unsafe partial class Bvh
     {
         // (p - O) / D as a subtraction and then a product: a ray that lies in a box's face gets exactly 0
         // there, and enters the box. (A fused p * (1 / D) - O / D rounds O / D first and can miss it.)
-        Vector256<float> tx1 = (node->MinX - r.OX8) * r.IDX8, tx2 = (node->MaxX - r.OX8) * r.IDX8;
+        Vector256<float> tx1 = (node->MinX - r.OX) * r.IDX, tx2 = (node->MaxX - r.OX) * r.IDX;
         Vector256<float> n = Vector256.MinNative(tx1, tx2), f = Vector256.MaxNative(tx1, tx2);
-        Vector256<float> ty1 = (node->MinY - r.OY8) * r.IDY8, ty2 = (node->MaxY - r.OY8) * r.IDY8;
+        Vector256<float> ty1 = (node->MinY - r.OY) * r.IDY, ty2 = (node->MaxY - r.OY) * r.IDY;
         n = Vector256.MaxNative(n, Vector256.MinNative(ty1, ty2));
         f = Vector256.MinNative(f, Vector256.MaxNative(ty1, ty2));
-        Vector256<float> tz1 = (node->MinZ - r.OZ8) * r.IDZ8, tz2 = (node->MaxZ - r.OZ8) * r.IDZ8;
+        Vector256<float> tz1 = (node->MinZ - r.OZ) * r.IDZ, tz2 = (node->MaxZ - r.OZ) * r.IDZ;
         n = Vector256.MaxNative(n, Vector256.MinNative(tz1, tz2));
         f = Vector256.MinNative(f, Vector256.MaxNative(tz1, tz2));
         n = Vector256.MaxNative(n, Vector256<float>.Zero);
@@ -343,76 +346,71 @@ internal sealed unsafe partial class Bvh
     }
 
     /// <summary>
-    /// A ray's origin and inverse direction broadcast to eight lanes (nodes), its direction to four (packets);
-    /// the packets' four-lane origin is the lower half of the eight-lane one.
+    /// A ray's origin, direction and inverse direction broadcast to eight lanes: a node's eight boxes, a packet's eight primitives.
     /// </summary>
     private readonly struct RayLanes
     {
-        public readonly Vector128<float> DX, DY, DZ;
-        public readonly Vector256<float> OX8, OY8, OZ8, IDX8, IDY8, IDZ8;
-
-        public Vector128<float> OX => OX8.GetLower();
-        public Vector128<float> OY => OY8.GetLower();
-        public Vector128<float> OZ => OZ8.GetLower();
+        public readonly Vector256<float> OX, OY, OZ, DX, DY, DZ, IDX, IDY, IDZ;
 
         [MethodImpl(MethodImplOptions.AggressiveInlining)]
         public RayLanes(Vector3 O, Vector3 D)
         {
-            (DX, DY, DZ) = (Vector128.Create(D.X), Vector128.Create(D.Y), Vector128.Create(D.Z));
+            (DX, DY, DZ) = (Vector256.Create(D.X), Vector256.Create(D.Y), Vector256.Create(D.Z));
             // One division for the three components (the fourth lane, 1 / 0, is not used).
             Vector128<float> inverse = Vector128<float>.One / D.AsVector128();
-            (IDX8, IDY8, IDZ8) = (Vector256.Create(inverse.GetElement(0)), Vector256.Create(inverse.GetElement(1)), Vector256.Create(inverse.GetElement(2)));
-            (OX8, OY8, OZ8) = (Vector256.Create(O.X), Vector256.Create(O.Y), Vector256.Create(O.Z));
+            (IDX, IDY, IDZ) = (Vector256.Create(inverse.GetElement(0)), Vector256.Create(inverse.GetElement(1)), Vector256.Create(inverse.GetElement(2)));
+            (OX, OY, OZ) = (Vector256.Create(O.X), Vector256.Create(O.Y), Vector256.Create(O.Z));
         }
     }
 
     /// <summary>
-    /// Moeller-Trumbore on a packet's four lanes at once, with exactly <see cref="Primitive.Intersect"/>'s
+    /// Moeller-Trumbore on a packet's eight lanes at once, with exactly <see cref="Primitive.Intersect"/>'s
     /// arithmetic and comparisons lane by lane (so both give the same bits): each lane's distance if it is hit
     /// nearer than <paramref name="tMax"/>, else +infinity. Unused lanes come out +infinity.
     /// </summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    private static Vector128<float> IntersectPacket(PrimitivePacket* p, in RayLanes r, float tMax, out Vector128<float> u, out Vector128<float> v)
+    private static Vector256<float> IntersectPacket(PrimitivePacket* p, in RayLanes r, float tMax, out Vector256<float> u, out Vector256<float> v)
     {
-        Vector128<float> e2x = p->E2X, e2y = p->E2Y, e2z = p->E2Z, e1x = p->E1X, e1y = p->E1Y, e1z = p->E1Z;
-        Vector128<float> px = r.DY * e2z - r.DZ * e2y, py = r.DZ * e2x - r.DX * e2z, pz = r.DX * e2y - r.DY * e2x;
-        Vector128<float> det = e1x * px + e1y * py + e1z * pz;
-        Vector128<float> inv = Vector128<float>.One / det;
-        Vector128<float> tx = r.OX - p->AX, ty = r.OY - p->AY, tz = r.OZ - p->AZ;
+        Vector256<float> e2x = p->E2X, e2y = p->E2Y, e2z = p->E2Z, e1x = p->E1X, e1y = p->E1Y, e1z = p->E1Z;
+        Vector256<float> px = r.DY * e2z - r.DZ * e2y, py = r.DZ * e2x - r.DX * e2z, pz = r.DX * e2y - r.DY * e2x;
+        Vector256<float> det = e1x * px + e1y * py + e1z * pz;
+        Vector256<float> inv = Vector256<float>.One / det;
+        Vector256<float> tx = r.OX - p->AX, ty = r.OY - p->AY, tz = r.OZ - p->AZ;
         u = (tx * px + ty * py + tz * pz) * inv;
-        Vector128<float> qx = ty * e1z - tz * e1y, qy = tz * e1x - tx * e1z, qz = tx * e1y - ty * e1x;
+        Vector256<float> qx = ty * e1z - tz * e1y, qy = tz * e1x - tx * e1z, qz = tx * e1y - ty * e1x;
         v = (r.DX * qx + r.DY * qy + r.DZ * qz) * inv;
-        Vector128<float> t = (e2x * qx + e2y * qy + e2z * qz) * inv;
+        Vector256<float> t = (e2x * qx + e2y * qy + e2z * qz) * inv;
         // Quads bound v by 1, triangles u + v by 1.
-        Vector128<int> quad = Vector128.Equals(Vector128.Create(p->Flags) & Vector128.Create(1, 2, 4, 8), Vector128.Create(1, 2, 4, 8));
-        Vector128<float> w = Vector128.ConditionalSelect(quad.AsSingle(), v, u + v);
-        Vector128<float> one = Vector128<float>.One, zero = Vector128<float>.Zero;
-        Vector128<float> hit = Vector128.GreaterThanOrEqual(Vector128.Abs(det), Vector128.Create(1e-12f))
-            & Vector128.GreaterThanOrEqual(u, zero) & Vector128.LessThanOrEqual(u, one)
-            & Vector128.GreaterThanOrEqual(v, zero) & Vector128.LessThanOrEqual(w, one)
-            & Vector128.GreaterThan(t, zero) & Vector128.LessThan(t, Vector128.Create(tMax));
-        return Vector128.ConditionalSelect(hit, t, Vector128.Create(float.PositiveInfinity));
+        Vector256<int> lane = Vector256.Create(1, 2, 4, 8, 16, 32, 64, 128);
+        Vector256<int> quad = Vector256.Equals(Vector256.Create(p->Flags) & lane, lane);
+        Vector256<float> w = Vector256.ConditionalSelect(quad.AsSingle(), v, u + v);
+        Vector256<float> one = Vector256<float>.One, zero = Vector256<float>.Zero;
+        Vector256<float> hit = Vector256.GreaterThanOrEqual(Vector256.Abs(det), Vector256.Create(1e-12f))
+            & Vector256.GreaterThanOrEqual(u, zero) & Vector256.LessThanOrEqual(u, one)
+            & Vector256.GreaterThanOrEqual(v, zero) & Vector256.LessThanOrEqual(w, one)
+            & Vector256.GreaterThan(t, zero) & Vector256.LessThan(t, Vector256.Create(tMax));
+        return Vector256.ConditionalSelect(hit, t, Vector256.Create(float.PositiveInfinity));
     }
 
     /// <summary>
-    /// The sphere test on a sphere packet's four lanes, with exactly <see cref="Primitive"/>'s sphere
+    /// The sphere test on a sphere packet's eight lanes, with exactly <see cref="Primitive"/>'s sphere
     /// arithmetic lane by lane: each lane's distance if it is hit nearer than <paramref name="tMax"/>, else +infinity.
     /// </summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    private static Vector128<float> IntersectSpherePacket(PrimitivePacket* p, in RayLanes r, float tMax)
+    private static Vector256<float> IntersectSpherePacket(PrimitivePacket* p, in RayLanes r, float tMax)
     {
-        Vector128<float> ox = p->AX - r.OX, oy = p->AY - r.OY, oz = p->AZ - r.OZ;
-        Vector128<float> b = ox * r.DX + oy * r.DY + oz * r.DZ;
-        Vector128<float> qx = ox - b * r.DX, qy = oy - b * r.DY, qz = oz - b * r.DZ;
-        Vector128<float> h = p->E1X - (qx * qx + qy * qy + qz * qz);
-        Vector128<float> meets = Vector128.GreaterThanOrEqual(h, Vector128<float>.Zero);
-        h = Vector128.Sqrt(h);
-        Vector128<float> zero = Vector128<float>.Zero, limit = Vector128.Create(tMax);
-        Vector128<float> near = b - h, far = b + h;
-        Vector128<float> nearHit = Vector128.GreaterThan(near, zero) & Vector128.LessThan(near, limit);
-        Vector128<float> farHit = Vector128.GreaterThan(far, zero) & Vector128.LessThan(far, limit);
-        Vector128<float> t = Vector128.ConditionalSelect(nearHit, near, Vector128.ConditionalSelect(farHit, far, Vector128.Create(float.PositiveInfinity)));
-        return Vector128.ConditionalSelect(meets, t, Vector128.Create(float.PositiveInfinity));
+        Vector256<float> ox = p->AX - r.OX, oy = p->AY - r.OY, oz = p->AZ - r.OZ;
+        Vector256<float> b = ox * r.DX + oy * r.DY + oz * r.DZ;
+        Vector256<float> qx = ox - b * r.DX, qy = oy - b * r.DY, qz = oz - b * r.DZ;
+        Vector256<float> h = p->E1X - (qx * qx + qy * qy + qz * qz);
+        Vector256<float> meets = Vector256.GreaterThanOrEqual(h, Vector256<float>.Zero);
+        h = Vector256.Sqrt(h);
+        Vector256<float> zero = Vector256<float>.Zero, limit = Vector256.Create(tMax);
+        Vector256<float> near = b - h, far = b + h;
+        Vector256<float> nearHit = Vector256.GreaterThan(near, zero) & Vector256.LessThan(near, limit);
+        Vector256<float> farHit = Vector256.GreaterThan(far, zero) & Vector256.LessThan(far, limit);
+        Vector256<float> t = Vector256.ConditionalSelect(nearHit, near, Vector256.ConditionalSelect(farHit, far, Vector256.Create(float.PositiveInfinity)));
+        return Vector256.ConditionalSelect(meets, t, Vector256.Create(float.PositiveInfinity));
     }
 
     /// <summary>Finds the nearest primitive hit nearer than <c>ray.t</c>; sets <c>t</c>, <c>primIdx</c> (leaf order), <c>u</c>, <c>v</c>.</summary>
@@ -513,15 +511,16 @@ internal sealed unsafe partial class Bvh
     /// </summary>
     private struct Hit(float tMax)
     {
-        public Vector128<float> T = Vector128.Create(tMax), U, V;
-        public Vector128<int> Prim = Vector128.Create(-1);
+        public Vector256<float> T = Vector256.Create(tMax), U, V;
+        public Vector256<int> Prim = Vector256.Create(-1);
 
         /// <summary>The least distance over the lanes, in every lane.</summary>
         [MethodImpl(MethodImplOptions.AggressiveInlining)]
-        public readonly Vector128<float> Nearest()
+        public readonly Vector256<float> Nearest()
         {
-            Vector128<float> m = Vector128.MinNative(T, Vector128.Shuffle(T, Vector128.Create(1, 0, 3, 2)));
-            return Vector128.MinNative(m, Vector128.Shuffle(m, Vector128.Create(2, 3, 0, 1)));
+            Vector256<float> m = Vector256.MinNative(T, Vector256.Shuffle(T, Vector256.Create(1, 0, 3, 2, 5, 4, 7, 6)));
+            m = Vector256.MinNative(m, Vector256.Shuffle(m, Vector256.Create(2, 3, 0, 1, 6, 7, 4, 5)));
+            return Vector256.MinNative(m, Vector256.Shuffle(m, Vector256.Create(4, 5, 6, 7, 0, 1, 2, 3)));
         }
 
         /// <summary>Writes the nearest hit into the ray; false when there is none.</summary>
@@ -529,7 +528,7 @@ internal sealed unsafe partial class Bvh
         public readonly bool Report(ref Ray ray)
         {
             // On a tie the lowest lane. None when the ray came with a NaN for its length.
-            uint nearest = Vector128.Equals(T, Nearest()).ExtractMostSignificantBits();
+            uint nearest = Vector256.Equals(T, Nearest()).ExtractMostSignificantBits();
             if (nearest == 0) return false;
             int lane = BitOperations.TrailingZeroCount(nearest);
             int prim = Prim.GetElement(lane);
@@ -544,10 +543,10 @@ internal sealed unsafe partial class Bvh
 
     /// <summary>Each lane's distance to a packet of either kind (see <see cref="IntersectPacket"/>); a sphere's u and v are 0.</summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    private static Vector128<float> IntersectAnyPacket(PrimitivePacket* packet, in RayLanes lanes, float tMax, out Vector128<float> u, out Vector128<float> v)
+    private static Vector256<float> IntersectAnyPacket(PrimitivePacket* packet, in RayLanes lanes, float tMax, out Vector256<float> u, out Vector256<float> v)
     {
         if ((packet->Flags & PrimitivePacket.Spheres) == 0) return IntersectPacket(packet, in lanes, tMax, out u, out v);
-        u = v = Vector128<float>.Zero;
+        u = v = Vector256<float>.Zero;
         return IntersectSpherePacket(packet, in lanes, tMax);
     }
 
@@ -557,12 +556,12 @@ internal sealed unsafe partial class Bvh
     {
         while (true)
         {
-            Vector128<float> t = IntersectAnyPacket(packet, in lanes, tMax, out Vector128<float> u, out Vector128<float> v);
-            Vector128<float> nearer = Vector128.LessThan(t, best.T);
-            best.T = Vector128.ConditionalSelect(nearer, t, best.T);
-            best.U = Vector128.ConditionalSelect(nearer, u, best.U);
-            best.V = Vector128.ConditionalSelect(nearer, v, best.V);
-            best.Prim = Vector128.ConditionalSelect(nearer.AsInt32(), Vector128.Create(packet->First) + Vector128.Create(0, 1, 2, 3), best.Prim);
+            Vector256<float> t = IntersectAnyPacket(packet, in lanes, tMax, out Vector256<float> u, out Vector256<float> v);
+            Vector256<float> nearer = Vector256.LessThan(t, best.T);
+            best.T = Vector256.ConditionalSelect(nearer, t, best.T);
+            best.U = Vector256.ConditionalSelect(nearer, u, best.U);
+            best.V = Vector256.ConditionalSelect(nearer, v, best.V);
+            best.Prim = Vector256.ConditionalSelect(nearer.AsInt32(), Vector256.Create(packet->First) + Vector256.Create(0, 1, 2, 3, 4, 5, 6, 7), best.Prim);
             if ((packet->Flags & PrimitivePacket.MoreFollows) == 0) return;
             packet++;
         }
@@ -574,8 +573,8 @@ internal sealed unsafe partial class Bvh
     {
         while (true)
         {
-            Vector128<float> t = IntersectAnyPacket(packet, in lanes, tMax, out _, out _);
-            if (Vector128.LessThan(t, Vector128.Create(tMax)).ExtractMostSignificantBits() != 0) return true;
+            Vector256<float> t = IntersectAnyPacket(packet, in lanes, tMax, out _, out _);
+            if (Vector256.LessThan(t, Vector256.Create(tMax)).ExtractMostSignificantBits() != 0) return true;
             if ((packet->Flags & PrimitivePacket.MoreFollows) == 0) return false;
             packet++;
         }

@@ -143,7 +143,7 @@ public class TraversalTests
         for (int i = 0; i < 20; i++) soup.Add(Primitive.Quad(new(0.1f, 0.1f, 0.7f), new(0.5f, 0, 0), new(0, 0.5f, 0)));
         for (int i = 0; i < 20; i++) soup.Add(Primitive.Sphere(new(0.6f, 0.6f, 0.3f), 0.15f));
         var bvh = new Bvh(soup.ToArray());
-        Assert.Contains(bvh.Nodes.Take(bvh.NodeCount), n => n.IsLeaf && n.Count > 4);
+        Assert.Contains(bvh.Nodes.Take(bvh.NodeCount), n => n.IsLeaf && n.Count > PrimitivePacket.Width);
         int hits = 0;
         for (int r = 0; r < 3000; r++)
         {
