@@ -439,20 +439,24 @@ internal sealed unsafe partial class Bvh
         float* stackNear = stackalloc float[WideStackSize];
         float* laneNear = stackalloc float[WideNode.Width];
         WideNode* nodes = wideNodes;
-        var best = new Hit(ray.t);
-        float tBest = ray.t;
+        // The boxes and packets are tested against the ray's own length, not against the nearest hit so far:
+        // then a node's tests need not wait for the tests of the leaves before it, and the processor overlaps
+        // them. The nearest hit still prunes, through the stack (and best keeps only nearer hits).
+        float tMax = ray.t;
+        var best = new Hit(tMax);
+        float tBest = tMax;
         int sp = 0, code = 0;
         while (true)
         {
             WideNode* node = nodes + code;
-            uint mask = IntersectBoxes(node, in lanes, tBest, out Vector256<float> near);
+            uint mask = IntersectBoxes(node, in lanes, tMax, out Vector256<float> near);
             int* children = (int*)&node->Children;
             uint leaves = mask & node->LeafMask;
             if (leaves != 0)
             {
                 do
                 {
-                    IntersectLeaf(packets + ~children[BitOperations.TrailingZeroCount(leaves)], in lanes, tBest, ref best);
+                    IntersectLeaf(packets + ~children[BitOperations.TrailingZeroCount(leaves)], in lanes, tMax, ref best);
                     leaves &= leaves - 1;
                 } while (leaves != 0);
                 tBest = best.Nearest().ToScalar();
