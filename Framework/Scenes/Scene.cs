@@ -113,7 +113,7 @@ public sealed class Scene
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     public void Intersect(ref Ray ray)
     {
-        RayCounter.Count++;
+        RayCounter.Add();
         int planeHit = -1;
         for (int i = 0; i < planes.Length; i++)
         {
@@ -160,7 +160,7 @@ public sealed class Scene
     /// <summary>True when something lies on the ray closer than <c>ray.t</c>: the shadow-ray test, which stops at the first hit.</summary>
     public bool IsOccluded(in Ray ray)
     {
-        RayCounter.Count++;
+        RayCounter.Add();
         for (int i = 0; i < planes.Length; i++)
         {
             float t = PlaneDistance(i, in ray);
@@ -230,11 +230,52 @@ public sealed class Scene
     public override string ToString() => Name;
 }
 
-/// <summary>Counts rays traced on the current thread, for rays-per-second figures.</summary>
+/// <summary>
+/// Counts rays traced on the current thread, for rays-per-second figures; and stops a kernel whose
+/// recursion never ends (a path tracer without Russian roulette or a depth limit, in a closed room)
+/// with an <see cref="InsufficientExecutionStackException"/> that says so, before the stack overflows:
+/// an overflow ends the whole process, a window, a command or a grading run with it, where an exception
+/// is reported (the window pauses with the message, the command line prints it, the grader fails the check).
+/// </summary>
 public static class RayCounter
 {
-    [ThreadStatic] internal static long Count;
+    /// <summary>What <see cref="InsufficientExecutionStackException"/> says when a kernel's recursion is stopped.</summary>
+    public const string EndlessRecursion =
+        "the kernel's recursion went so deep that the stack is nearly used up: a path that never ends? (end it with Russian roulette or a depth limit)";
+
+    /// <summary>How much deeper the stack may grow between two looks at how much of it is left.</summary>
+    private const int StackStep = 64 * 1024;
+
+    // Thread-static primitives, which the JIT reaches through the thread's static block directly (a struct
+    // would be boxed there, a pointer chase more). markComplement is the bitwise complement of the stack address
+    // below which the stack is looked at again: 0, the initial value, stands for the highest address, so a
+    // thread's first ray looks and sets the mark.
+    [ThreadStatic] private static long count;
+    [ThreadStatic] private static nuint markComplement;
 
     /// <summary>Rays traced so far on the calling thread.</summary>
-    public static long OnThisThread => Count;
+    public static long OnThisThread => count;
+
+    internal static long Count => count;
+
+    /// <summary>
+    /// Counts one ray; and, each time the stack has grown by another <see cref="StackStep"/>, asks the
+    /// runtime whether enough of it is left (a comparison per ray, a call per 64 KB of recursion).
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    internal static unsafe void Add()
+    {
+        count++;
+        byte here;
+        if ((nuint)(&here) < ~markComplement) LookAtTheStack((nuint)(&here));
+    }
+
+    [MethodImpl(MethodImplOptions.NoInlining)]
+    private static void LookAtTheStack(nuint here)
+    {
+        // False when less is left than the runtime needs to go on safely (128 KB on 64-bit systems), and then
+        // at least 64 KB remain: enough to throw and unwind.
+        if (!RuntimeHelpers.TryEnsureSufficientExecutionStack()) throw new InsufficientExecutionStackException(EndlessRecursion);
+        markComplement = ~(here > StackStep ? here - StackStep : 0);
+    }
 }

@@ -84,6 +84,12 @@ public static class Cli
             context.Error.WriteLine($"error: not written yet: {e.Message}");
             return ExitCodes.Unexpected;
         }
+        catch (InsufficientExecutionStackException e)
+        {
+            // A kernel whose recursion never ends, stopped by Scene.Intersect before the stack overflows.
+            context.Error.WriteLine($"error: {e.Message}");
+            return ExitCodes.Unexpected;
+        }
         catch (Exception e)
         {
             context.Error.WriteLine($"error: unexpected {e.GetType().Name}: {e.Message}");

@@ -1,0 +1,82 @@
+using System.Numerics;
+using PathTracing.Assignments.Grading;
+using PathTracing.Kernels;
+using PathTracing.Rendering;
+using PathTracing.Scenes.BuiltIn;
+using Xunit;
+using static PathTracing.RTTools;
+
+namespace PathTracing.Tests.Kernels;
+
+/// <summary>
+/// A path tracer that forgot both Russian roulette and its depth limit, and the lights too: every path
+/// bounces for ever (a ray that leaves the scene turns back). Without a guard its recursion overflows the
+/// stack, which ends the process: the window, the command or the whole grading run, with no word of why.
+/// </summary>
+internal sealed class EndlessPathTracer(Scene scene) : Kernel(scene)
+{
+    public override Vector3 Sample(Ray ray, ref Rng rng)
+    {
+        Scene.Intersect(ref ray);
+        if (!ray.Hit) return 0.5f * Sample(new Ray(ray.O, -ray.D), ref rng);
+        Vector3 R = DiffuseReflection(ray.N, ref rng);
+        return 0.5f * Sample(new Ray(ray.I + R * EPSILON, R), ref rng);
+    }
+}
+
+/// <summary>
+/// <see cref="RayCounter"/> stops a recursion that never ends with an exception that says what is wrong,
+/// whatever the thread's stack size, and rendering goes on normally afterwards. (Without the guard these
+/// tests do not fail politely: the test process dies of a stack overflow.)
+/// </summary>
+public class EndlessRecursionTests
+{
+    [Fact]
+    public void A_path_that_never_ends_stops_with_an_exception_that_says_so()
+    {
+        Scene scene = Cornell.Create();
+        var e = Assert.Throws<InsufficientExecutionStackException>(() =>
+            FrameRenderer.Render(new EndlessPathTracer(scene), scene.Camera, 8, 8, 1));
+        Assert.Equal(RayCounter.EndlessRecursion, e.Message);
+    }
+
+    [Theory]
+    [InlineData(256 * 1024)]
+    [InlineData(16 * 1024 * 1024)]
+    [InlineData(256 * 1024 * 1024)]
+    public void It_is_stopped_on_a_thread_of_any_stack_size_and_the_thread_renders_on(int stackBytes)
+    {
+        Scene scene = Cornell.Create();
+        Exception? caught = null;
+        Vector3 afterwards = default;
+        var thread = new Thread(() =>
+        {
+            var rng = new Rng(1, 0, 0);
+            Ray ray = scene.Camera.ForImage(8, 8).Generate(4, 4, ref rng);
+            try
+            {
+                new EndlessPathTracer(scene).Sample(ray, ref rng);
+            }
+            catch (InsufficientExecutionStackException e)
+            {
+                caught = e;
+            }
+            // The same thread, its stack unwound: an ordinary path is traced as if nothing had happened.
+            afterwards = new PathTracer(scene).Sample(ray, ref rng);
+        }, stackBytes);
+        thread.Start();
+        thread.Join();
+        Assert.NotNull(caught);
+        Assert.True(float.IsFinite(afterwards.X) && afterwards.X >= 0, $"after the guard: {afterwards}");
+    }
+
+    [Fact]
+    public void The_grader_fails_the_check_and_says_why()
+    {
+        Submission endless = Submission.Reference with { Name = "endless", PathTracer = scene => new EndlessPathTracer(scene) };
+        Check check = Graders.All.First(c => c.Exercise == Graders.PathTracer);
+        CheckResult result = Graders.Run(check, endless, seed: 1);
+        Assert.Equal(CheckStatus.Failed, result.Status);
+        Assert.Contains("never ends", result.Message);
+    }
+}
