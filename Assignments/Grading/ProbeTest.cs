@@ -90,7 +90,7 @@ public static class ProbeTest
         for (int i = 0; i < probes.Count; i++)
         {
             expected += RTTools.Luminance(probes.Expected[i]);
-            measured += 0.2126 * m.Mean[3 * i] + 0.7152 * m.Mean[3 * i + 1] + 0.0722 * m.Mean[3 * i + 2];
+            measured += RTTools.Luminance(m.Mean[3 * i], m.Mean[3 * i + 1], m.Mean[3 * i + 2]);
         }
         string hints = string.Join(" ", new[] { probes.Hint, measured < expected ? probes.HintWhenTooDark : null }.Where(h => h is not null));
         return (hints.Length > 0 ? hints + " " : "") + "It matches none of the usual mistakes exactly; compare your code line by line with the slide's listing.";

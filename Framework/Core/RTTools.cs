@@ -171,4 +171,7 @@ public static class RTTools
 
     /// <summary>The luminance of a linear sRGB colour (Rec. 709 weights).</summary>
     public static float Luminance(Vector3 c) => 0.2126f * c.X + 0.7152f * c.Y + 0.0722f * c.Z;
+
+    /// <summary>The luminance of a linear sRGB colour given by its channels, in double precision (for sums over an image).</summary>
+    public static double Luminance(double r, double g, double b) => 0.2126 * r + 0.7152 * g + 0.0722 * b;
 }

@@ -38,7 +38,7 @@ public sealed class Image
     public double MeanLuminance()
     {
         double total = 0;
-        for (int i = 0; i < Pixels.Length; i += 3) total += 0.2126 * Pixels[i] + 0.7152 * Pixels[i + 1] + 0.0722 * Pixels[i + 2];
+        for (int i = 0; i < Pixels.Length; i += 3) total += RTTools.Luminance(Pixels[i], Pixels[i + 1], Pixels[i + 2]);
         return total / (Width * Height);
     }
 }

@@ -111,7 +111,7 @@ public sealed class Accumulator
         double total = 0;
         for (int y = 0; y < Height; y++)
             for (int i = 3 * (y * Width + firstColumn); i < 3 * (y * Width + endColumn); i += 3)
-                total += 0.2126 * sum[i] + 0.7152 * sum[i + 1] + 0.0722 * sum[i + 2];
+                total += RTTools.Luminance(sum[i], sum[i + 1], sum[i + 2]);
         return total / SamplesPerPixel / (Height * (endColumn - firstColumn));
     }
 

@@ -458,7 +458,7 @@ public sealed class LiveSession : IDisposable
                 if (isNoise)
                 {
                     Vector3 variance = source.VarianceOfMean(x, y);
-                    float standardError = 0.2126f * MathF.Sqrt(variance.X) + 0.7152f * MathF.Sqrt(variance.Y) + 0.0722f * MathF.Sqrt(variance.Z);
+                    float standardError = RTTools.Luminance(Vector3.SquareRoot(variance));
                     Vector3 heat = ToneMapper.Heat(NoiseViewScale * shownExposure * standardError);
                     workerFrame[i] = (byte)(heat.X * 255 + 0.5f);
                     workerFrame[i + 1] = (byte)(heat.Y * 255 + 0.5f);

@@ -191,7 +191,7 @@ public sealed class LiveSessionTests : IDisposable
             for (int x = 0; x < W; x += 7)
             {
                 Vector3 variance = accumulator.VarianceOfMean(x, y);
-                float standardError = 0.2126f * MathF.Sqrt(variance.X) + 0.7152f * MathF.Sqrt(variance.Y) + 0.0722f * MathF.Sqrt(variance.Z);
+                float standardError = RTTools.Luminance(Vector3.SquareRoot(variance));
                 Vector3 heat = ToneMapper.Heat(LiveSession.NoiseViewScale * standardError);
                 int i = 4 * (y * W + x);
                 Assert.Equal((byte)(heat.X * 255 + 0.5f), shown[i]);
