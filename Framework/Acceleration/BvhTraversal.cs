@@ -441,7 +441,8 @@ internal sealed unsafe partial class Bvh
         WideNode* nodes = wideNodes;
         // The boxes and packets are tested against the ray's own length, not against the nearest hit so far:
         // then a node's tests need not wait for the tests of the leaves before it, and the processor overlaps
-        // them. The nearest hit still prunes, through the stack (and best keeps only nearer hits).
+        // them. The nearest hit still prunes, through the stack (and best keeps only nearer hits). Two hits at
+        // exactly the same distance (a shared edge, coincident faces) both stay, and the lowest lane wins.
         float tMax = ray.t;
         var best = new Hit(tMax);
         float tBest = tMax;

@@ -243,8 +243,11 @@ public static class RayCounter
     public const string EndlessRecursion =
         "the kernel's recursion went so deep that the stack is nearly used up: a path that never ends? (end it with Russian roulette or a depth limit)";
 
-    /// <summary>How much deeper the stack may grow between two looks at how much of it is left.</summary>
-    private const int StackStep = 64 * 1024;
+    /// <summary>
+    /// How much deeper the stack may grow between two looks at how much of it is left: half the 64 KB the
+    /// runtime keeps in reserve on 32-bit systems (128 KB on 64-bit ones).
+    /// </summary>
+    private const int StackStep = 32 * 1024;
 
     // Thread-static primitives, which the JIT reaches through the thread's static block directly (a struct
     // would be boxed there, a pointer chase more). markComplement is the bitwise complement of the stack address
@@ -260,7 +263,7 @@ public static class RayCounter
 
     /// <summary>
     /// Counts one ray; and, each time the stack has grown by another <see cref="StackStep"/>, asks the
-    /// runtime whether enough of it is left (a comparison per ray, a call per 64 KB of recursion).
+    /// runtime whether enough of it is left (a comparison per ray, a call per 32 KB of recursion).
     /// </summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     internal static unsafe void Add()
@@ -273,8 +276,10 @@ public static class RayCounter
     [MethodImpl(MethodImplOptions.NoInlining)]
     private static void LookAtTheStack(nuint here)
     {
-        // False when less is left than the runtime needs to go on safely (128 KB on 64-bit systems), and then
-        // at least 64 KB remain: enough to throw and unwind.
+        // False when less is left than the runtime keeps in reserve (128 KB on 64-bit systems, 64 KB on 32-bit
+        // ones). The last look was at most StackStep plus one recursion level's frames higher, so when it fails
+        // at least the reserve less that is left: enough to throw and unwind. (A kernel whose every level took
+        // tens of kilobytes of stack could step past the reserve; none written as the slides' are comes close.)
         if (!RuntimeHelpers.TryEnsureSufficientExecutionStack()) throw new InsufficientExecutionStackException(EndlessRecursion);
         markComplement = ~(here > StackStep ? here - StackStep : 0);
     }

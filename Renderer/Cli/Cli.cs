@@ -86,7 +86,7 @@ public static class Cli
         }
         catch (InsufficientExecutionStackException e)
         {
-            // A kernel whose recursion never ends, stopped by Scene.Intersect before the stack overflows.
+            // Most likely a kernel whose recursion never ends, stopped by Scene.Intersect before the stack overflows.
             context.Error.WriteLine($"error: {e.Message}");
             return ExitCodes.Unexpected;
         }

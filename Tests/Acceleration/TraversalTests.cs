@@ -132,7 +132,7 @@ public class TraversalTests
 
     /// <summary>
     /// Copies of one triangle, one quad and one sphere cannot be told apart by any split, so they end in
-    /// leaves of more than four primitives, which span several packets; every copy must still be found.
+    /// leaves of more than one packet's eight primitives, which span several packets; every copy must still be found.
     /// </summary>
     [Fact]
     public void LeavesOfCoincidentPrimitivesMatchBruteForce()

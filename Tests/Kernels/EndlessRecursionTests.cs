@@ -43,11 +43,11 @@ public class EndlessRecursionTests
     [Theory]
     [InlineData(256 * 1024)]
     [InlineData(16 * 1024 * 1024)]
-    [InlineData(256 * 1024 * 1024)]
+    [InlineData(64 * 1024 * 1024)] // the grader's threads
     public void It_is_stopped_on_a_thread_of_any_stack_size_and_the_thread_renders_on(int stackBytes)
     {
         Scene scene = Cornell.Create();
-        Exception? caught = null;
+        Exception? caught = null, afterwardsFailed = null;
         Vector3 afterwards = default;
         var thread = new Thread(() =>
         {
@@ -61,13 +61,22 @@ public class EndlessRecursionTests
             {
                 caught = e;
             }
-            // The same thread, its stack unwound: an ordinary path is traced as if nothing had happened.
-            afterwards = new PathTracer(scene).Sample(ray, ref rng);
+            // The same thread, its stack unwound: ordinary paths are traced as if nothing had happened. (Caught
+            // here, so that a guard that wrongly went on throwing fails this test instead of ending the test run.)
+            try
+            {
+                for (int i = 0; i < 100; i++) afterwards += new PathTracer(scene).Sample(ray, ref rng);
+            }
+            catch (Exception e)
+            {
+                afterwardsFailed = e;
+            }
         }, stackBytes);
         thread.Start();
         thread.Join();
-        Assert.NotNull(caught);
-        Assert.True(float.IsFinite(afterwards.X) && afterwards.X >= 0, $"after the guard: {afterwards}");
+        Assert.Equal(RayCounter.EndlessRecursion, caught?.Message);
+        Assert.Null(afterwardsFailed);
+        Assert.True(float.IsFinite(afterwards.X) && afterwards.X >= 0, $"100 paths after the guard: {afterwards}");
     }
 
     [Fact]
@@ -77,6 +86,8 @@ public class EndlessRecursionTests
         Check check = Graders.All.First(c => c.Exercise == Graders.PathTracer);
         CheckResult result = Graders.Run(check, endless, seed: 1);
         Assert.Equal(CheckStatus.Failed, result.Status);
-        Assert.Contains("never ends", result.Message);
+        // The guard's own words (the grader's time limit, which also speaks of paths that never end, is not what stopped it).
+        Assert.Contains(nameof(InsufficientExecutionStackException), result.Message);
+        Assert.Contains(RayCounter.EndlessRecursion, result.Message);
     }
 }
