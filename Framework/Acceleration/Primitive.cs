@@ -115,4 +115,6 @@ internal struct PrimitiveInfo
     public int CornerNormals;
     /// <summary>The primitive's kind, here too, so that a hit on a flat primitive needs no second record.</summary>
     public PrimitiveKind Kind;
+    /// <summary>A sphere whose front is its inside (Mitsuba's <c>flip_normals</c>): its normals point to the centre.</summary>
+    public bool Inward;
 }

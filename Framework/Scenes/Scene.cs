@@ -129,7 +129,7 @@ public sealed class Scene
             ref PrimitiveInfo info = ref infos[ray.primIdx];
             ray.objIdx = info.ObjIdx;
             Vector3 geometric = info.Kind == PrimitiveKind.Sphere
-                ? Vector3.Normalize(ray.I - bvh.Primitives[ray.primIdx].A)
+                ? (info.Inward ? -1 : 1) * Vector3.Normalize(ray.I - bvh.Primitives[ray.primIdx].A)
                 : info.Normal;
             Vector3 shading = geometric;
             if (info.CornerNormals >= 0)
@@ -213,6 +213,7 @@ public sealed class Scene
                 (float sinPhi, float cosPhi) = RTTools.SinCosOfTurns(r2);
                 normal = new Vector3(s * cosPhi, s * sinPhi, z);
                 point = p.A + MathF.Sqrt(p.RadiusSquared) * normal;
+                if (info.Inward) normal = -normal;
                 break;
             case PrimitiveKind.Quad:
                 point = p.A + r1 * p.E1 + r2 * p.E2;

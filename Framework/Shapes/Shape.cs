@@ -38,7 +38,7 @@ internal sealed class PrimitiveSink
     internal int ObjIdx;
     internal int Material;
 
-    internal void Add(Primitive p, Vector3 normal, ReadOnlySpan<Vector3> cornerNormals = default)
+    internal void Add(Primitive p, Vector3 normal, ReadOnlySpan<Vector3> cornerNormals = default, bool inward = false)
     {
         int corner = -1;
         if (cornerNormals.Length == 3)
@@ -47,25 +47,29 @@ internal sealed class PrimitiveSink
             foreach (Vector3 n in cornerNormals) CornerNormals.Add(n);
         }
         Primitives.Add(p);
-        Infos.Add(new PrimitiveInfo { ObjIdx = ObjIdx, Material = Material, Normal = normal, CornerNormals = corner });
+        Infos.Add(new PrimitiveInfo { ObjIdx = ObjIdx, Material = Material, Normal = normal, CornerNormals = corner, Inward = inward });
     }
 }
 
-/// <summary>A sphere of centre <see cref="Center"/> and radius <see cref="Radius"/>; its front is outside.</summary>
-public sealed class Sphere(Vector3 center, float radius) : Shape
+/// <summary>
+/// A sphere of centre <see cref="Center"/> and radius <see cref="Radius"/>; its front is outside, or with
+/// <see cref="Inward"/> inside (Mitsuba's <c>flip_normals</c>: a light that shines inward, a dome to stand in).
+/// </summary>
+public sealed class Sphere(Vector3 center, float radius, bool inward = false) : Shape
 {
     public Vector3 Center { get; } = center;
     public float Radius { get; } = radius;
+    public bool Inward { get; } = inward;
 
     internal override void AppendTo(PrimitiveSink sink)
     {
         RequireFinite(Center, "centre", this);
         if (!(Radius > 0) || !float.IsFinite(Radius))
             throw new ArgumentException($"{this}: radius must be positive and finite");
-        sink.Add(Primitive.Sphere(Center, Radius), Vector3.Zero);
+        sink.Add(Primitive.Sphere(Center, Radius), Vector3.Zero, inward: Inward);
     }
 
-    public override string ToString() => $"sphere(centre {Center}, radius {Radius})";
+    public override string ToString() => $"sphere(centre {Center}, radius {Radius}{(Inward ? ", facing in" : "")})";
 }
 
 /// <summary>An infinite plane of points P with Dot(N, P) + d = 0; its front faces <see cref="N"/>.</summary>
@@ -138,10 +142,14 @@ public sealed class Triangle(Vector3 v0, Vector3 v1, Vector3 v2) : Shape
     public override string ToString() => $"triangle({V0}, {V1}, {V2})";
 }
 
-/// <summary>The cube [-1, 1]^3 moved by <see cref="ToWorld"/> (Mitsuba's <c>cube</c>): six parallelograms facing out.</summary>
-public sealed class Box(Matrix4x4 toWorld) : Shape
+/// <summary>
+/// The cube [-1, 1]^3 moved by <see cref="ToWorld"/> (Mitsuba's <c>cube</c>): six parallelograms facing out,
+/// or with <see cref="Inward"/> facing in (<c>flip_normals</c>: a room seen from inside).
+/// </summary>
+public sealed class Box(Matrix4x4 toWorld, bool inward = false) : Shape
 {
     public Matrix4x4 ToWorld { get; } = toWorld;
+    public bool Inward { get; } = inward;
 
     /// <summary>An axis-aligned box between two corners.</summary>
     public static Box FromCorners(Vector3 min, Vector3 max) =>
@@ -155,10 +163,11 @@ public sealed class Box(Matrix4x4 toWorld) : Shape
             for (int sign = -1; sign <= 1; sign += 2)
             {
                 Vector3 ea = Axis(axis), eb = Axis((axis + 1) % 3), ec = Axis((axis + 2) % 3);
-                // Cross(eb, ec) = ea, so these edges face +ea; swapping them faces -ea.
+                // Cross(eb, ec) = ea, so these edges face +ea; swapping them faces -ea (and each of a mirroring
+                // transform and an inward box swaps them once more).
                 Vector3 corner = sign * ea - eb - ec;
                 Vector3 u = 2 * eb, v = 2 * ec;
-                if ((sign < 0) != mirrored) (u, v) = (v, u);
+                if ((sign < 0) ^ mirrored ^ Inward) (u, v) = (v, u);
                 Vector3 c = Vector3.Transform(corner, ToWorld);
                 Vector3 wu = Vector3.TransformNormal(u, ToWorld), wv = Vector3.TransformNormal(v, ToWorld);
                 new Rectangle(c, wu, wv).AppendTo(sink);
@@ -168,7 +177,7 @@ public sealed class Box(Matrix4x4 toWorld) : Shape
 
     private static Vector3 Axis(int i) => i == 0 ? Vector3.UnitX : i == 1 ? Vector3.UnitY : Vector3.UnitZ;
 
-    public override string ToString() => $"box({ToWorld})";
+    public override string ToString() => $"box({ToWorld}{(Inward ? ", facing in" : "")})";
 }
 
 /// <summary>
@@ -226,6 +235,15 @@ public sealed class Mesh : Shape
             indices = flipped;
         }
         return new Mesh(p, indices, n, FaceNormals, Name);
+    }
+
+    /// <summary>The same mesh facing the other way (Mitsuba's <c>flip_normals</c>): every triangle's winding and every vertex normal turned around.</summary>
+    public Mesh Flipped()
+    {
+        var indices = new int[Indices.Count];
+        for (int i = 0; i < indices.Length; i += 3) (indices[i], indices[i + 1], indices[i + 2]) = (Indices[i], Indices[i + 2], Indices[i + 1]);
+        Vector3[]? n = Normals?.Select(v => -v).ToArray();
+        return new Mesh(Positions, indices, n, FaceNormals, Name);
     }
 
     internal override void AppendTo(PrimitiveSink sink)

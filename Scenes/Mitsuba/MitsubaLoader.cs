@@ -393,14 +393,12 @@ public static class MitsubaLoader
 
         private Shape Cube(MitsubaPlugin plugin)
         {
-            if (FlipNormals(plugin)) throw context.Error(plugin.Element, "flip_normals is not supported for a cube");
-            return new Box(plugin.Transform("to_world"));
+            return new Box(plugin.Transform("to_world"), inward: FlipNormals(plugin));
         }
 
         /// <summary>A sphere of <c>center</c> and <c>radius</c>, moved by a <c>to_world</c> that may only rotate, scale uniformly and translate.</summary>
         private Shape Sphere(MitsubaPlugin plugin)
         {
-            if (FlipNormals(plugin)) throw context.Error(plugin.Element, "flip_normals is not supported for a sphere");
             Vector3 center = plugin.Point("center", Vector3.Zero);
             float radius = plugin.Float("radius", 1);
             if (!(radius > 0)) throw context.Error(plugin.Element, $"radius {radius} must be positive");
@@ -414,12 +412,11 @@ public static class MitsubaLoader
                 && MathF.Abs(Vector3.Dot(z, x)) <= tolerance * scale * scale;
             if (!similar)
                 throw context.Error(plugin.Element, "a sphere's to_world may only scale uniformly, rotate and translate (a sphere stays a sphere)");
-            return new PathTracing.Sphere(Vector3.Transform(center, m), radius * scale);
+            return new PathTracing.Sphere(Vector3.Transform(center, m), radius * scale, inward: FlipNormals(plugin));
         }
 
         private Shape ObjMesh(MitsubaPlugin plugin)
         {
-            if (FlipNormals(plugin)) throw context.Error(plugin.Element, "flip_normals is not supported for an obj");
             string filename = plugin.String("filename") ?? throw context.Error(plugin.Element, "an obj shape needs <string name=\"filename\">");
             bool faceNormals = plugin.Boolean("face_normals", false);
             plugin.Boolean("flip_tex_coords", true); // Texture coordinates are not used, so their orientation does not matter.
@@ -443,7 +440,8 @@ public static class MitsubaLoader
                 mesh = ObjLoader.Load(file, faceNormals, context.Warnings);
                 meshes[(file, faceNormals)] = mesh;
             }
-            return mesh.Transformed(toWorld);
+            Mesh placed = mesh.Transformed(toWorld);
+            return FlipNormals(plugin) ? placed.Flipped() : placed;
         }
     }
 }

@@ -1,4 +1,6 @@
 using System.Numerics;
+using PathTracing.Kernels;
+using PathTracing.Rendering;
 using PathTracing.Scenes;
 using PathTracing.Scenes.Mitsuba;
 using Xunit;
@@ -171,6 +173,85 @@ public sealed class MitsubaLoaderTests : IDisposable
         Fails("""<shape type="disk"/>""", 2, "<shape type=\"disk\"> is not supported");
         Fails("""<shape type="rectangle"><transform name="to_world"><scale x="0"/></transform></shape>""", 2, "degenerate");
         Fails("""<shape type="sphere"><float name="radius" value="-1"/></shape>""", 2, "radius -1 must be positive");
+    }
+
+    /// <summary>
+    /// flip_normals turns every kind of shape around: seen from its centre, a flipped cube, sphere or closed
+    /// mesh shows its front (Mitsuba's one-sided surfaces and lights work only on that side), an unflipped
+    /// one its back; a flipped mesh's vertex normals turn with it.
+    /// </summary>
+    [Fact]
+    public void Flip_normals_turns_cubes_spheres_and_meshes_around()
+    {
+        // A tetrahedron around (0, 0, 0), wound to face out, with outward vertex normals.
+        folder.Write("tetra.obj", """
+            v 1 1 1
+            v 1 -1 -1
+            v -1 1 -1
+            v -1 -1 1
+            vn 1 1 1
+            vn 1 -1 -1
+            vn -1 1 -1
+            vn -1 -1 1
+            f 1//1 2//2 3//3
+            f 1//1 4//4 2//2
+            f 1//1 3//3 4//4
+            f 2//2 4//4 3//3
+            """);
+        foreach (bool flip in new[] { false, true })
+        {
+            string f = $"""<boolean name="flip_normals" value="{(flip ? "true" : "false")}"/>""";
+            Scene scene = Load($"""
+                <shape type="cube">{f}</shape>
+                <shape type="sphere"><point name="center" x="10" y="0" z="0"/>{f}</shape>
+                <shape type="obj"><string name="filename" value="tetra.obj"/><transform name="to_world"><translate x="20"/></transform>{f}</shape>
+                """).Prepare();
+            foreach (var (centre, name) in new[] { (Vector3.Zero, "cube"), (new Vector3(10, 0, 0), "sphere"), (new Vector3(20, 0, 0), "obj") })
+            {
+                var rng = new Rng(3);
+                for (int i = 0; i < 50; i++)
+                {
+                    Vector3 D = RTTools.UniformSphere(ref rng);
+                    var ray = new Ray(centre, D);
+                    scene.Intersect(ref ray);
+                    Assert.True(ray.Hit, $"{name}: a ray from the centre must hit");
+                    Assert.True(ray.backFacing != flip, $"{name}, flip_normals {flip}: hit its {(ray.backFacing ? "back" : "front")} from inside");
+                    // The normal the kernels see faces the ray either way; the shading normal of the mesh turned too.
+                    Assert.True(Vector3.Dot(ray.N, D) < 0, $"{name}: normal {ray.N} does not face the ray {D}");
+                }
+            }
+            Mesh mesh = Assert.IsType<Mesh>(scene.Objects[2].Shape);
+            Assert.Equal(flip ? -1 : 1, MathF.Sign(Vector3.Dot(mesh.Normals![0], new Vector3(1, 1, 1))));
+        }
+    }
+
+    /// <summary>
+    /// A camera inside a sphere light of radiance 1: flipped, the light shines in and every pixel is exactly
+    /// 1 (each camera ray meets its front); unflipped, the camera sees only its back, which is dark. Light
+    /// sampling on the flipped sphere gives normals that point to the centre.
+    /// </summary>
+    [Fact]
+    public void A_flipped_sphere_light_shines_inward()
+    {
+        foreach (bool flip in new[] { false, true })
+        {
+            Scene scene = Load($"""
+                <sensor type="perspective"><float name="fov" value="60"/>
+                  <film type="hdrfilm"><integer name="width" value="8"/><integer name="height" value="6"/></film></sensor>
+                <shape type="sphere"><float name="radius" value="10"/><boolean name="flip_normals" value="{(flip ? "true" : "false")}"/>
+                  <emitter type="area"><rgb name="radiance" value="1"/></emitter></shape>
+                """);
+            Accumulator image = FrameRenderer.Render(KernelRegistry.Create("pathtracer", scene), scene.Camera, 8, 6, 4);
+            for (int y = 0; y < 6; y++)
+                for (int x = 0; x < 8; x++)
+                    Assert.Equal(flip ? Vector3.One : Vector3.Zero, image.Average(x, y));
+            var rng = new Rng(5);
+            for (int i = 0; i < 20; i++)
+            {
+                LightPoint light = scene.Prepare().RandomPointOnLight(ref rng);
+                Assert.Equal(flip ? -1 : 1, MathF.Sign(Vector3.Dot(light.lightNormal, light.P)));
+            }
+        }
     }
 
     [Fact]
