@@ -153,10 +153,24 @@ public static class MitsubaLoader
             var plugin = new MitsubaPlugin(context, element);
             if (plugin.Type != "perspective") Unsupported(context, plugin, "perspective");
             plugin.CheckChildren("film", "sampler");
-            if (plugin.Has("focal_length")) throw context.Error(element, "focal_length is not supported; give the field of view as <float name=\"fov\">");
-            float fov = plugin.Float("fov", 90);
+            if (plugin.Has("fov") && plugin.Has("focal_length"))
+                throw context.Error(element, "give either a field of view ('fov') or a focal length ('focal_length'), not both");
+            float fov;
+            string axisName;
+            if (plugin.Has("fov"))
+            {
+                fov = plugin.Float("fov", 90);
+                axisName = plugin.String("fov_axis") ?? "x";
+            }
+            else
+            {
+                // Mitsuba's focal length (50 mm when neither is given) is that of a lens on 35 mm film (36 x 24 mm):
+                // it sets the angle across the film's diagonal.
+                double focalLength = plugin.Millimetres("focal_length", 50);
+                fov = (float)(2 * Math.Atan(Math.Sqrt(36 * 36 + 24 * 24) / (2 * focalLength)) * 180 / Math.PI);
+                axisName = "diagonal";
+            }
             if (!(fov > 0 && fov < 180)) throw context.Error(element, $"fov {fov} must be between 0 and 180 degrees");
-            string axisName = plugin.String("fov_axis") ?? "x";
             FovAxis axis = axisName switch
             {
                 "x" => FovAxis.X,

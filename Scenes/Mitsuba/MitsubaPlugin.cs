@@ -121,6 +121,21 @@ internal sealed class MitsubaPlugin
         return value;
     }
 
+    /// <summary>
+    /// A length in millimetres written as Mitsuba writes a focal length: a <c>string</c> such as <c>50mm</c>
+    /// (the unit may be left out).
+    /// </summary>
+    public double Millimetres(string name, double fallback)
+    {
+        XElement? e = Get(name, "string");
+        if (e is null) return fallback;
+        string text = Value(e).Trim();
+        string number = text.EndsWith("mm", StringComparison.Ordinal) ? text[..^2] : text;
+        if (!double.TryParse(number, NumberStyles.Float, CultureInfo.InvariantCulture, out double value) || !(value > 0) || !double.IsFinite(value))
+            throw context.Error(e, $"{name}: \"{MitsubaContext.Shorten(text)}\" is not a length in millimetres such as 50mm");
+        return value;
+    }
+
     public bool Boolean(string name, bool fallback)
     {
         XElement? e = Get(name, "boolean");

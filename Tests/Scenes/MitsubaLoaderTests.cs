@@ -81,7 +81,25 @@ public sealed class MitsubaLoaderTests : IDisposable
     [InlineData("smaller", FovAxis.Smaller)]
     [InlineData("larger", FovAxis.Larger)]
     public void Fov_axis_names_map_to_FovAxis(string name, FovAxis axis) =>
-        Assert.Equal(axis, Load($"""<sensor type="perspective"><string name="fov_axis" value="{name}"/></sensor>""").Camera.Axis);
+        Assert.Equal(axis, Load($"""<sensor type="perspective"><float name="fov" value="45"/><string name="fov_axis" value="{name}"/></sensor>""").Camera.Axis);
+
+    /// <summary>
+    /// Without a fov, Mitsuba takes a focal length (50 mm unless given) of a lens on 35 mm film, 36 x 24 mm,
+    /// and the angle it sets spans the film's diagonal; a file that gives both is refused, as Mitsuba refuses it.
+    /// </summary>
+    [Fact]
+    public void Without_a_fov_the_focal_length_sets_the_diagonal_angle_as_Mitsuba_does()
+    {
+        static float Diagonal(double millimetres) => (float)(2 * Math.Atan(Math.Sqrt(36 * 36 + 24 * 24) / (2 * millimetres)) * 180 / Math.PI);
+        Camera byDefault = Load("""<sensor type="perspective"/>""").Camera;
+        Assert.Equal(FovAxis.Diagonal, byDefault.Axis);
+        Assert.Equal(46.793f, byDefault.FovDegrees, 1e-3f); // 2 atan(43.27 / 100): a 50 mm lens
+        Assert.Equal(Diagonal(28), Load("""<sensor type="perspective"><string name="focal_length" value="28mm"/></sensor>""").Camera.FovDegrees);
+        Assert.Equal(Diagonal(85), Load("""<sensor type="perspective"><string name="focal_length" value="85"/></sensor>""").Camera.FovDegrees);
+        Fails("""<sensor type="perspective"><float name="fov" value="40"/><string name="focal_length" value="50mm"/></sensor>""", 2, "not both");
+        Fails("""<sensor type="perspective"><string name="focal_length" value="wide"/></sensor>""", 2, "\"wide\" is not a length in millimetres");
+        Fails("""<sensor type="perspective"><string name="focal_length" value="-5mm"/></sensor>""", 2, "is not a length in millimetres");
+    }
 
     [Fact]
     public void Harmless_unsupported_things_warn_and_loading_goes_on()
