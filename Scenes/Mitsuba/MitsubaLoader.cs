@@ -375,8 +375,11 @@ public static class MitsubaLoader
             var plugin = new MitsubaPlugin(context, element);
             if (plugin.Type != "area") Unsupported(context, plugin, "area");
             plugin.CheckChildren();
-            if (!plugin.Has("radiance")) throw context.Error(element, "an area emitter needs a 'radiance'");
-            Material light = PathTracing.Material.Light(plugin.Color("radiance", Vector3.Zero), plugin.Id ?? $"light ({shapeName})");
+            // Mitsuba's area light emits radiance 1 unless told, on the front only; one that emits on both sides
+            // would need the kernels' light sampling to take either side, which the slides' code does not.
+            if (plugin.Boolean("twosided", false))
+                throw context.Error(element, "a two-sided area emitter is not supported; emit from one side (and flip_normals the shape to pick which)");
+            Material light = PathTracing.Material.Light(plugin.Color("radiance", Vector3.One), plugin.Id ?? $"light ({shapeName})");
             plugin.WarnUnused();
             Validate(light, element);
             return light;

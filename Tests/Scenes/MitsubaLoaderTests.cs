@@ -289,6 +289,12 @@ public sealed class MitsubaLoaderTests : IDisposable
         Near(-Vector3.UnitZ, Vector3.TransformNormal(Vector3.UnitZ, look));
         Near(Vector3.UnitY, Vector3.TransformNormal(Vector3.UnitY, look));
         Near(-Vector3.UnitX, Vector3.TransformNormal(Vector3.UnitX, look)); // +x is the camera's left
+        // Without an up (or with a zero one), Mitsuba takes the first axis of its basis around the view direction n
+        // (Duff et al. 2017): (1 + s a x^2, s b, -s x) with s the sign of z, a = -1 / (s + z), b = a x y. Worked by hand:
+        // looking down -z that is +x, along +x it is -z, and along (2, 3, 6) / 7 it is (0.956044, -0.065934, -0.285714).
+        Near(Vector3.UnitX, Vector3.TransformNormal(Vector3.UnitY, Of("""<lookat origin="1, 2, 3" target="1, 2, 0"/>""")));
+        Near(-Vector3.UnitZ, Vector3.TransformNormal(Vector3.UnitY, Of("""<lookat origin="0, 0, 0" target="5, 0, 0" up="0, 0, 0"/>""")));
+        Near(new Vector3(0.956044f, -0.065934f, -0.285714f), Vector3.TransformNormal(Vector3.UnitY, Of("""<lookat origin="0, 0, 0" target="2, 3, 6"/>""")));
         Fails("""<shape type="cube"><transform name="to_world"><shear value="1"/></transform></shape>""", 2, "unknown transform element <shear>");
         Fails("""<shape type="cube"><transform name="to_world"><rotate x="1"/></transform></shape>""", 2, "needs an 'angle'");
         Fails("""<shape type="cube"><transform name="to_world"><rotate angle="10"/></transform></shape>""", 2, "non-zero axis");
@@ -310,7 +316,9 @@ public sealed class MitsubaLoaderTests : IDisposable
         Assert.Contains(Load("""<shape type="sphere"><bsdf type="diffuse"/><emitter type="area"><rgb name="radiance" value="1"/></emitter></shape>""").Warnings,
             w => w.Contains("bsdf is ignored"));
         Fails("""<emitter type="area"><rgb name="radiance" value="1"/></emitter>""", 2, "must be inside the <shape>");
-        Fails("""<shape type="sphere"><emitter type="area"/></shape>""", 2, "needs a 'radiance'");
+        // Mitsuba's area light emits 1 unless told; one that emits on both sides is refused, not drawn wrong.
+        Assert.Equal(Vector3.One, Only(Load("""<shape type="sphere"><emitter type="area"/></shape>""")).Material.emittance);
+        Fails("""<shape type="sphere"><emitter type="area"><boolean name="twosided" value="true"/></emitter></shape>""", 2, "two-sided area emitter is not supported");
         Fails("""<emitter type="point"/>""", 2, "<emitter type=\"point\"> is not supported");
     }
 
