@@ -26,10 +26,14 @@ public static class MitsubaLoader
     /// <summary>The largest scene file read, in characters.</summary>
     public const long MaxFileCharacters = 1L << 26;
 
-    /// <summary>The integrators this loader knows, and the kernel each maps to.</summary>
+    /// <summary>
+    /// The integrators this loader knows, and the kernel each maps to. Mitsuba's <c>volpath</c> is its path
+    /// tracer with participating media; this loader takes no media, and without them it renders what <c>path</c> does.
+    /// </summary>
     public static IReadOnlyDictionary<string, string> Kernels { get; } = new Dictionary<string, string>
     {
         ["path"] = "pathtracer",
+        ["volpath"] = "pathtracer",
         ["direct"] = "method2",
     };
 
@@ -142,7 +146,10 @@ public static class MitsubaLoader
             plugin.CheckChildren();
             int maxDepth = plugin.Integer("max_depth", -1, -1, int.MaxValue);
             // Mitsuba's path length: 1 sees only emitters, 2 adds direct light, -1 is unlimited. The direct integrator has no depth.
-            if (plugin.Type == "path") scene.MaxDepth = maxDepth;
+            if (plugin.Type != "direct") scene.MaxDepth = maxDepth;
+            // Hidden emitters change the picture (lights seen directly come out black), so they are refused, not warned about.
+            if (plugin.Boolean("hide_emitters", false))
+                throw context.Error(element, "hide_emitters is not supported: the kernels show the lights the camera sees");
             plugin.WarnUnused();
             return kernel!;
         }

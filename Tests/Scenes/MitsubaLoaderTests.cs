@@ -52,7 +52,12 @@ public sealed class MitsubaLoaderTests : IDisposable
         Scene limited = Load("""<integrator type="path"><integer name="max_depth" value="5"/></integrator>""");
         Assert.Equal(5, limited.MaxDepth);
         Assert.DoesNotContain(limited.Warnings, w => w.Contains("max_depth"));
-        Fails("""<integrator type="volpath"/>""", 2, "<integrator type=\"volpath\"> is not supported");
+        // volpath without media (this loader takes none) is the path tracer, depth limit and all.
+        Scene volpath = Load("""<integrator type="volpath"><integer name="max_depth" value="7"/></integrator>""");
+        Assert.Equal(("pathtracer", 7), (volpath.DefaultKernel, volpath.MaxDepth));
+        Assert.DoesNotContain(Load("""<integrator type="path"><boolean name="hide_emitters" value="false"/></integrator>""").Warnings, w => w.Contains("hide_emitters"));
+        Fails("""<integrator type="path"><boolean name="hide_emitters" value="true"/></integrator>""", 2, "hide_emitters is not supported");
+        Fails("""<integrator type="ptracer"/>""", 2, "<integrator type=\"ptracer\"> is not supported");
     }
 
     [Fact]
