@@ -256,13 +256,20 @@ public static class MitsubaLoader
                     string preset = plugin.String("material") ?? "none";
                     if (preset != "none")
                         throw context.Error(element, $"conductor material \"{MitsubaContext.Shorten(preset)}\" is not supported; only \"none\" (a perfect mirror tinted by specular_reflectance)");
+                    // A complex index of refraction makes a Fresnel conductor, not the perfect mirror drawn here: refused, not warned about.
+                    if (plugin.Has("eta") || plugin.Has("k"))
+                        throw context.Error(element, "a conductor's eta and k are not supported; material \"none\" with specular_reflectance gives a tinted mirror");
                     material = new Material { albedo = plugin.Color("specular_reflectance", Vector3.One), reflectivity = 1, twoSided = false, Name = name };
                     break;
                 case "dielectric":
                     plugin.CheckChildren();
                     // Mitsuba's defaults: BK7 glass inside, air outside.
                     float inside = Ior(plugin, "int_ior", 1.5046f), outside = Ior(plugin, "ext_ior", 1.000277f);
-                    material = PathTracing.Material.Glass(inside / outside, name);
+                    // The glass's one tint weights reflection and refraction alike: Mitsuba's two tints when they agree.
+                    Vector3 reflected = plugin.Color("specular_reflectance", Vector3.One), transmitted = plugin.Color("specular_transmittance", Vector3.One);
+                    if (reflected != transmitted)
+                        throw context.Error(element, "a dielectric whose specular_reflectance and specular_transmittance differ is not supported; give them the same colour");
+                    material = new Material { albedo = reflected, refractivity = 1, ior = inside / outside, Name = name };
                     break;
                 case "twosided":
                     plugin.CheckChildren("bsdf");

@@ -148,6 +148,13 @@ public sealed class MitsubaLoaderTests : IDisposable
         Assert.Equal(1.333f, m[4].ior, 1e-6f);
         Assert.Equal(new Vector3(0.25f), m[5].albedo);
         Assert.Equal(new Vector3(0.75f), Only(Load("""<shape type="sphere"><bsdf type="diffuse"><spectrum name="reflectance" value="0.75"/></bsdf></shape>""")).Material.albedo);
+        // Glass has one tint for reflection and refraction alike; a Fresnel conductor (eta, k) is not the mirror drawn here.
+        Assert.Equal(new Vector3(0.9f, 0.8f, 0.7f), Only(Load("""
+            <shape type="sphere"><bsdf type="dielectric"><rgb name="specular_reflectance" value="0.9, 0.8, 0.7"/>
+              <rgb name="specular_transmittance" value="0.9, 0.8, 0.7"/></bsdf></shape>
+            """)).Material.albedo);
+        Fails("""<shape type="sphere"><bsdf type="dielectric"><rgb name="specular_transmittance" value="0.5"/></bsdf></shape>""", 2, "specular_reflectance and specular_transmittance differ");
+        Fails("""<shape type="sphere"><bsdf type="conductor"><rgb name="eta" value="0.2, 0.9, 1.1"/></bsdf></shape>""", 2, "eta and k are not supported");
         Assert.Equal(new Vector3(1, 2, 3), Assert.IsType<Sphere>(Only(Load("""<shape type="sphere"><vector name="center" value="1, 2, 3"/></shape>""")).Shape).Center);
         Fails("""<shape type="sphere"><bsdf type="conductor"><string name="material" value="Au"/></bsdf></shape>""", 2, "conductor material \"Au\"");
         Fails("""<shape type="sphere"><bsdf type="plastic"/></shape>""", 2, "<bsdf type=\"plastic\"> is not supported");
