@@ -160,6 +160,9 @@ public static class MitsubaLoader
             var plugin = new MitsubaPlugin(context, element);
             if (plugin.Type != "perspective") Unsupported(context, plugin, "perspective");
             plugin.CheckChildren("film", "sampler");
+            // An off-centre principal point shifts the image: refused, not warned about.
+            if (plugin.Float("principal_point_offset_x", 0) != 0 || plugin.Float("principal_point_offset_y", 0) != 0)
+                throw context.Error(element, "principal_point_offset_x/y are not supported; the image is centred on the view direction");
             if (plugin.Has("fov") && plugin.Has("focal_length"))
                 throw context.Error(element, "give either a field of view ('fov') or a focal length ('focal_length'), not both");
             float fov;
@@ -215,6 +218,9 @@ public static class MitsubaLoader
             // Mitsuba's defaults: 768 x 576.
             scene.DefaultWidth = plugin.Integer("width", 768, 1, MaxFilmSize);
             scene.DefaultHeight = plugin.Integer("height", 576, 1, MaxFilmSize);
+            // A crop window renders part of the image: refused, not warned about.
+            foreach (string crop in (string[])["crop_offset_x", "crop_offset_y", "crop_width", "crop_height"])
+                if (plugin.Has(crop)) throw context.Error(element, $"{crop} is not supported; the whole film is rendered");
             foreach ((XElement filter, _) in plugin.ChildrenOf("rfilter"))
             {
                 var rfilter = new MitsubaPlugin(context, filter);

@@ -102,6 +102,9 @@ public sealed class MitsubaLoaderTests : IDisposable
         Assert.Equal(Diagonal(28), Load("""<sensor type="perspective"><string name="focal_length" value="28mm"/></sensor>""").Camera.FovDegrees);
         Assert.Equal(Diagonal(85), Load("""<sensor type="perspective"><string name="focal_length" value="85"/></sensor>""").Camera.FovDegrees);
         Fails("""<sensor type="perspective"><float name="fov" value="40"/><string name="focal_length" value="50mm"/></sensor>""", 2, "not both");
+        // What would move or crop the image is refused, not warned about.
+        Fails("""<sensor type="perspective"><float name="principal_point_offset_x" value="0.1"/></sensor>""", 2, "principal_point_offset_x/y are not supported");
+        Fails("""<sensor type="perspective"><film type="hdrfilm"><integer name="crop_width" value="10"/></film></sensor>""", 2, "crop_width is not supported");
         Fails("""<sensor type="perspective"><string name="focal_length" value="wide"/></sensor>""", 2, "\"wide\" is not a length in millimetres");
         Fails("""<sensor type="perspective"><string name="focal_length" value="-5mm"/></sensor>""", 2, "is not a length in millimetres");
     }
