@@ -149,7 +149,7 @@ public static class MitsubaLoader
             if (plugin.Type != "direct") scene.MaxDepth = maxDepth;
             // Hidden emitters change the picture (lights seen directly come out black), so they are refused, not warned about.
             if (plugin.Boolean("hide_emitters", false))
-                throw context.Error(element, "hide_emitters is not supported: the kernels show the lights the camera sees");
+                throw context.Error(plugin.At("hide_emitters"), "hide_emitters is not supported: the kernels show the lights the camera sees");
             plugin.WarnUnused();
             return kernel!;
         }
@@ -161,10 +161,14 @@ public static class MitsubaLoader
             if (plugin.Type != "perspective") Unsupported(context, plugin, "perspective");
             plugin.CheckChildren("film", "sampler");
             // An off-centre principal point shifts the image: refused, not warned about.
-            if (plugin.Float("principal_point_offset_x", 0) != 0 || plugin.Float("principal_point_offset_y", 0) != 0)
-                throw context.Error(element, "principal_point_offset_x/y are not supported; the image is centred on the view direction");
+            foreach (string offset in (string[])["principal_point_offset_x", "principal_point_offset_y"])
+                if (plugin.Float(offset, 0) != 0)
+                    throw context.Error(plugin.At(offset), $"{offset} is not supported; the image is centred on the view direction");
             if (plugin.Has("fov") && plugin.Has("focal_length"))
-                throw context.Error(element, "give either a field of view ('fov') or a focal length ('focal_length'), not both");
+                throw context.Error(plugin.At("focal_length"), "give either a field of view ('fov') or a focal length ('focal_length'), not both");
+            // Mitsuba reads fov_axis only with a fov (a focal length always sets the diagonal), and refuses it otherwise.
+            if (plugin.Has("fov_axis") && !plugin.Has("fov"))
+                throw context.Error(plugin.At("fov_axis"), "fov_axis needs a fov; without one the focal length (50mm unless given) sets the diagonal angle");
             float fov;
             string axisName;
             if (plugin.Has("fov"))
@@ -220,7 +224,7 @@ public static class MitsubaLoader
             scene.DefaultHeight = plugin.Integer("height", 576, 1, MaxFilmSize);
             // A crop window renders part of the image: refused, not warned about.
             foreach (string crop in (string[])["crop_offset_x", "crop_offset_y", "crop_width", "crop_height"])
-                if (plugin.Has(crop)) throw context.Error(element, $"{crop} is not supported; the whole film is rendered");
+                if (plugin.Has(crop)) throw context.Error(plugin.At(crop), $"{crop} is not supported; the whole film is rendered");
             foreach ((XElement filter, _) in plugin.ChildrenOf("rfilter"))
             {
                 var rfilter = new MitsubaPlugin(context, filter);
@@ -263,8 +267,9 @@ public static class MitsubaLoader
                     if (preset != "none")
                         throw context.Error(element, $"conductor material \"{MitsubaContext.Shorten(preset)}\" is not supported; only \"none\" (a perfect mirror tinted by specular_reflectance)");
                     // A complex index of refraction makes a Fresnel conductor, not the perfect mirror drawn here: refused, not warned about.
-                    if (plugin.Has("eta") || plugin.Has("k"))
-                        throw context.Error(element, "a conductor's eta and k are not supported; material \"none\" with specular_reflectance gives a tinted mirror");
+                    foreach (string part in (string[])["eta", "k"])
+                        if (plugin.Has(part))
+                            throw context.Error(plugin.At(part), $"a conductor's {part} is not supported (a Fresnel conductor); material \"none\" with specular_reflectance gives a tinted mirror");
                     material = new Material { albedo = plugin.Color("specular_reflectance", Vector3.One), reflectivity = 1, twoSided = false, Name = name };
                     break;
                 case "dielectric":
@@ -274,7 +279,8 @@ public static class MitsubaLoader
                     // The glass's one tint weights reflection and refraction alike: Mitsuba's two tints when they agree.
                     Vector3 reflected = plugin.Color("specular_reflectance", Vector3.One), transmitted = plugin.Color("specular_transmittance", Vector3.One);
                     if (reflected != transmitted)
-                        throw context.Error(element, "a dielectric whose specular_reflectance and specular_transmittance differ is not supported; give them the same colour");
+                        throw context.Error(plugin.At(plugin.Has("specular_transmittance") ? "specular_transmittance" : "specular_reflectance"),
+                            "a dielectric whose specular_reflectance and specular_transmittance differ is not supported; give them the same colour");
                     material = new Material { albedo = reflected, refractivity = 1, ior = inside / outside, Name = name };
                     break;
                 case "twosided":
@@ -395,10 +401,7 @@ public static class MitsubaLoader
             var plugin = new MitsubaPlugin(context, element);
             if (plugin.Type != "area") Unsupported(context, plugin, "area");
             plugin.CheckChildren();
-            // Mitsuba's area light emits radiance 1 unless told, on the front only; one that emits on both sides
-            // would need the kernels' light sampling to take either side, which the slides' code does not.
-            if (plugin.Boolean("twosided", false))
-                throw context.Error(element, "a two-sided area emitter is not supported; emit from one side (and flip_normals the shape to pick which)");
+            // Mitsuba's area light emits radiance 1 unless told, from the front only.
             Material light = PathTracing.Material.Light(plugin.Color("radiance", Vector3.One), plugin.Id ?? $"light ({shapeName})");
             plugin.WarnUnused();
             Validate(light, element);
@@ -449,7 +452,8 @@ public static class MitsubaLoader
                 && MathF.Abs(Vector3.Dot(z, x)) <= tolerance * scale * scale;
             if (!similar)
                 throw context.Error(plugin.Element, "a sphere's to_world may only scale uniformly, rotate and translate (a sphere stays a sphere)");
-            return new PathTracing.Sphere(Vector3.Transform(center, m), radius * scale, inward: FlipNormals(plugin));
+            // As in Mitsuba, a mirroring to_world turns the sphere inside out, and flip_normals turns it back.
+            return new PathTracing.Sphere(Vector3.Transform(center, m), radius * scale, inward: FlipNormals(plugin) ^ (m.GetDeterminant() < 0));
         }
 
         private Shape ObjMesh(MitsubaPlugin plugin)

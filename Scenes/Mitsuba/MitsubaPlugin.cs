@@ -62,6 +62,9 @@ internal sealed class MitsubaPlugin
 
     public bool Has(string name) => properties.ContainsKey(name);
 
+    /// <summary>The element of property <paramref name="name"/>, or this plugin's own when it has none: where an error about it points.</summary>
+    public XElement At(string name) => properties.TryGetValue(name, out XElement? e) ? e : Element;
+
     /// <summary>
     /// The nested objects of one kind, with <c>ref</c>s to that kind resolved: each as the object's element
     /// and the element that put it here (itself, or the <c>ref</c>), for messages.

@@ -90,7 +90,7 @@ internal static class MitsubaTransform
     /// </summary>
     private static Vector3 UpFor(Vector3 n)
     {
-        float sign = n.Z >= 0 ? 1 : -1;
+        float sign = MathF.CopySign(1, n.Z); // -0 counts as negative, as in Mitsuba
         float a = -1 / (sign + n.Z);
         float b = n.X * n.Y * a;
         return new Vector3(n.X * n.X * a * sign + 1, b * sign, -n.X * sign);

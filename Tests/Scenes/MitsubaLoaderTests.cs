@@ -56,7 +56,10 @@ public sealed class MitsubaLoaderTests : IDisposable
         Scene volpath = Load("""<integrator type="volpath"><integer name="max_depth" value="7"/></integrator>""");
         Assert.Equal(("pathtracer", 7), (volpath.DefaultKernel, volpath.MaxDepth));
         Assert.DoesNotContain(Load("""<integrator type="path"><boolean name="hide_emitters" value="false"/></integrator>""").Warnings, w => w.Contains("hide_emitters"));
-        Fails("""<integrator type="path"><boolean name="hide_emitters" value="true"/></integrator>""", 2, "hide_emitters is not supported");
+        Fails("""
+            <integrator type="path">
+              <boolean name="hide_emitters" value="true"/></integrator>
+            """, 3, "hide_emitters is not supported");
         Fails("""<integrator type="ptracer"/>""", 2, "<integrator type=\"ptracer\"> is not supported");
     }
 
@@ -102,9 +105,16 @@ public sealed class MitsubaLoaderTests : IDisposable
         Assert.Equal(Diagonal(28), Load("""<sensor type="perspective"><string name="focal_length" value="28mm"/></sensor>""").Camera.FovDegrees);
         Assert.Equal(Diagonal(85), Load("""<sensor type="perspective"><string name="focal_length" value="85"/></sensor>""").Camera.FovDegrees);
         Fails("""<sensor type="perspective"><float name="fov" value="40"/><string name="focal_length" value="50mm"/></sensor>""", 2, "not both");
-        // What would move or crop the image is refused, not warned about.
-        Fails("""<sensor type="perspective"><float name="principal_point_offset_x" value="0.1"/></sensor>""", 2, "principal_point_offset_x/y are not supported");
-        Fails("""<sensor type="perspective"><film type="hdrfilm"><integer name="crop_width" value="10"/></film></sensor>""", 2, "crop_width is not supported");
+        Fails("""<sensor type="perspective"><string name="fov_axis" value="y"/></sensor>""", 2, "fov_axis needs a fov");
+        // What would move or crop the image is refused, not warned about, at the property's line.
+        Fails("""
+            <sensor type="perspective">
+              <float name="principal_point_offset_y" value="0.1"/></sensor>
+            """, 3, "principal_point_offset_y is not supported");
+        Fails("""
+            <sensor type="perspective"><film type="hdrfilm">
+              <integer name="crop_width" value="10"/></film></sensor>
+            """, 3, "crop_width is not supported");
         Fails("""<sensor type="perspective"><string name="focal_length" value="wide"/></sensor>""", 2, "\"wide\" is not a length in millimetres");
         Fails("""<sensor type="perspective"><string name="focal_length" value="-5mm"/></sensor>""", 2, "is not a length in millimetres");
     }
@@ -156,8 +166,14 @@ public sealed class MitsubaLoaderTests : IDisposable
             <shape type="sphere"><bsdf type="dielectric"><rgb name="specular_reflectance" value="0.9, 0.8, 0.7"/>
               <rgb name="specular_transmittance" value="0.9, 0.8, 0.7"/></bsdf></shape>
             """)).Material.albedo);
-        Fails("""<shape type="sphere"><bsdf type="dielectric"><rgb name="specular_transmittance" value="0.5"/></bsdf></shape>""", 2, "specular_reflectance and specular_transmittance differ");
-        Fails("""<shape type="sphere"><bsdf type="conductor"><rgb name="eta" value="0.2, 0.9, 1.1"/></bsdf></shape>""", 2, "eta and k are not supported");
+        Fails("""
+            <shape type="sphere"><bsdf type="dielectric">
+              <rgb name="specular_transmittance" value="0.5"/></bsdf></shape>
+            """, 3, "specular_reflectance and specular_transmittance differ");
+        Fails("""
+            <shape type="sphere"><bsdf type="conductor">
+              <rgb name="k" value="0.2, 0.9, 1.1"/></bsdf></shape>
+            """, 3, "a conductor's k is not supported");
         Assert.Equal(new Vector3(1, 2, 3), Assert.IsType<Sphere>(Only(Load("""<shape type="sphere"><vector name="center" value="1, 2, 3"/></shape>""")).Shape).Center);
         Fails("""<shape type="sphere"><bsdf type="conductor"><string name="material" value="Au"/></bsdf></shape>""", 2, "conductor material \"Au\"");
         Fails("""<shape type="sphere"><bsdf type="plastic"/></shape>""", 2, "<bsdf type=\"plastic\"> is not supported");
@@ -234,12 +250,19 @@ public sealed class MitsubaLoaderTests : IDisposable
         foreach (bool flip in new[] { false, true })
         {
             string f = $"""<boolean name="flip_normals" value="{(flip ? "true" : "false")}"/>""";
+            // As in Mitsuba, a mirroring to_world leaves a cube's front outside (the mesh's winding is turned back),
+            // but turns a sphere inside out (its radius comes out negative); flip_normals turns either around.
+            const string MirrorCube = """<transform name="to_world"><scale x="-1"/><translate y="30"/></transform>""";
+            const string MirrorSphere = """<transform name="to_world"><scale value="-1"/><translate y="30"/></transform>""";
             Scene scene = Load($"""
                 <shape type="cube">{f}</shape>
                 <shape type="sphere"><point name="center" x="10" y="0" z="0"/>{f}</shape>
                 <shape type="obj"><string name="filename" value="tetra.obj"/><transform name="to_world"><translate x="20"/></transform>{f}</shape>
+                <shape type="cube">{f}{MirrorCube}</shape>
+                <shape type="sphere"><point name="center" x="-10" y="0" z="0"/>{f}{MirrorSphere}</shape>
                 """).Prepare();
-            foreach (var (centre, name) in new[] { (Vector3.Zero, "cube"), (new Vector3(10, 0, 0), "sphere"), (new Vector3(20, 0, 0), "obj") })
+            foreach (var (centre, name) in new[] { (Vector3.Zero, "cube"), (new Vector3(10, 0, 0), "sphere"), (new Vector3(20, 0, 0), "obj"),
+                (new Vector3(0, 30, 0), "mirrored cube"), (new Vector3(10, 30, 0), "mirrored sphere") })
             {
                 var rng = new Rng(3);
                 for (int i = 0; i < 50; i++)
@@ -248,9 +271,11 @@ public sealed class MitsubaLoaderTests : IDisposable
                     var ray = new Ray(centre, D);
                     scene.Intersect(ref ray);
                     Assert.True(ray.Hit, $"{name}: a ray from the centre must hit");
-                    Assert.True(ray.backFacing != flip, $"{name}, flip_normals {flip}: hit its {(ray.backFacing ? "back" : "front")} from inside");
-                    // The normal the kernels see faces the ray either way; the shading normal of the mesh turned too.
-                    Assert.True(Vector3.Dot(ray.N, D) < 0, $"{name}: normal {ray.N} does not face the ray {D}");
+                    bool frontInside = flip ^ (name == "mirrored sphere");
+                    Assert.True(ray.backFacing != frontInside, $"{name}, flip_normals {flip}: hit its {(ray.backFacing ? "back" : "front")} from inside");
+                    // The mesh's interpolated shading normal turned with it (were it left alone, the one the kernels
+                    // see would point away from the ray; for the flat shapes it faces the ray whatever happens).
+                    if (name == "obj") Assert.True(Vector3.Dot(ray.N, D) < 0, $"{name}: normal {ray.N} does not face the ray {D}");
                 }
             }
             Mesh mesh = Assert.IsType<Mesh>(scene.Objects[2].Shape);
@@ -310,6 +335,8 @@ public sealed class MitsubaLoaderTests : IDisposable
         Near(Vector3.UnitX, Vector3.TransformNormal(Vector3.UnitY, Of("""<lookat origin="1, 2, 3" target="1, 2, 0"/>""")));
         Near(-Vector3.UnitZ, Vector3.TransformNormal(Vector3.UnitY, Of("""<lookat origin="0, 0, 0" target="5, 0, 0" up="0, 0, 0"/>""")));
         Near(new Vector3(0.956044f, -0.065934f, -0.285714f), Vector3.TransformNormal(Vector3.UnitY, Of("""<lookat origin="0, 0, 0" target="2, 3, 6"/>""")));
+        // A view direction whose z is -0 counts as negative, as Mitsuba's sign does: up +z, not -z.
+        Near(Vector3.UnitZ, Vector3.TransformNormal(Vector3.UnitY, Of("""<lookat origin="0, 0, 0" target="1, 0, -0"/>""")));
         Fails("""<shape type="cube"><transform name="to_world"><shear value="1"/></transform></shape>""", 2, "unknown transform element <shear>");
         Fails("""<shape type="cube"><transform name="to_world"><rotate x="1"/></transform></shape>""", 2, "needs an 'angle'");
         Fails("""<shape type="cube"><transform name="to_world"><rotate angle="10"/></transform></shape>""", 2, "non-zero axis");
@@ -331,9 +358,8 @@ public sealed class MitsubaLoaderTests : IDisposable
         Assert.Contains(Load("""<shape type="sphere"><bsdf type="diffuse"/><emitter type="area"><rgb name="radiance" value="1"/></emitter></shape>""").Warnings,
             w => w.Contains("bsdf is ignored"));
         Fails("""<emitter type="area"><rgb name="radiance" value="1"/></emitter>""", 2, "must be inside the <shape>");
-        // Mitsuba's area light emits 1 unless told; one that emits on both sides is refused, not drawn wrong.
+        // Mitsuba's area light emits 1 unless told.
         Assert.Equal(Vector3.One, Only(Load("""<shape type="sphere"><emitter type="area"/></shape>""")).Material.emittance);
-        Fails("""<shape type="sphere"><emitter type="area"><boolean name="twosided" value="true"/></emitter></shape>""", 2, "two-sided area emitter is not supported");
         Fails("""<emitter type="point"/>""", 2, "<emitter type=\"point\"> is not supported");
     }
 
