@@ -55,9 +55,9 @@ public sealed class Material
     public static Material PartialMirror(Vector3 albedo, float reflectivity, string name = "partial mirror") =>
         new() { albedo = albedo, reflectivity = reflectivity, Name = name };
 
-    /// <summary>Clear glass (or water, diamond) of the given index of refraction (slide 38).</summary>
-    public static Material Glass(float ior = 1.5f, string name = "glass") =>
-        new() { albedo = Vector3.One, refractivity = 1f, ior = ior, Name = name };
+    /// <summary>Glass (or water, diamond) of the given index of refraction (slide 38): clear, or with <paramref name="tint"/> weighting what it reflects and refracts alike.</summary>
+    public static Material Glass(float ior = 1.5f, string name = "glass", Vector3? tint = null) =>
+        new() { albedo = tint ?? Vector3.One, refractivity = 1f, ior = ior, Name = name };
 
     /// <summary>Checks the values, so a wrong scene fails when built rather than rendering a wrong picture.</summary>
     public void Validate()

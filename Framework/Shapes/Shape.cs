@@ -221,29 +221,20 @@ public sealed class Mesh : Shape
             n = new Vector3[Normals.Count];
             for (int i = 0; i < n.Length; i++) n[i] = Vector3.Normalize(Vector3.TransformNormal(Normals[i], normalMatrix));
         }
-        var indices = Indices;
-        if (toWorld.GetDeterminant() < 0)
-        {
-            // A mirroring transform turns the winding around; swap two corners so fronts stay fronts.
-            var flipped = new int[Indices.Count];
-            for (int i = 0; i < flipped.Length; i += 3)
-            {
-                flipped[i] = Indices[i];
-                flipped[i + 1] = Indices[i + 2];
-                flipped[i + 2] = Indices[i + 1];
-            }
-            indices = flipped;
-        }
+        // A mirroring transform turns the winding around; swap two corners so fronts stay fronts.
+        IReadOnlyList<int> indices = toWorld.GetDeterminant() < 0 ? ReversedWinding() : Indices;
         return new Mesh(p, indices, n, FaceNormals, Name);
     }
 
     /// <summary>The same mesh facing the other way (Mitsuba's <c>flip_normals</c>): every triangle's winding and every vertex normal turned around.</summary>
-    public Mesh Flipped()
+    public Mesh Flipped() => new(Positions, ReversedWinding(), Normals?.Select(v => -v).ToArray(), FaceNormals, Name);
+
+    /// <summary>The indices with two corners of every triangle swapped: each triangle wound, and so facing, the other way.</summary>
+    private int[] ReversedWinding()
     {
         var indices = new int[Indices.Count];
         for (int i = 0; i < indices.Length; i += 3) (indices[i], indices[i + 1], indices[i + 2]) = (Indices[i], Indices[i + 2], Indices[i + 1]);
-        Vector3[]? n = Normals?.Select(v => -v).ToArray();
-        return new Mesh(Positions, indices, n, FaceNormals, Name);
+        return indices;
     }
 
     internal override void AppendTo(PrimitiveSink sink)

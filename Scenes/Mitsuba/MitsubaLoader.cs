@@ -281,7 +281,7 @@ public static class MitsubaLoader
                     if (reflected != transmitted)
                         throw context.Error(plugin.At(plugin.Has("specular_transmittance") ? "specular_transmittance" : "specular_reflectance"),
                             "a dielectric whose specular_reflectance and specular_transmittance differ is not supported; give them the same colour");
-                    material = new Material { albedo = reflected, refractivity = 1, ior = inside / outside, Name = name };
+                    material = PathTracing.Material.Glass(inside / outside, name, tint: reflected);
                     break;
                 case "twosided":
                     plugin.CheckChildren("bsdf");
