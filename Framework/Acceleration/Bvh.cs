@@ -175,8 +175,8 @@ internal sealed unsafe partial class Bvh
 
     /// <summary>
     /// Bins the node's centroids along all three axes in one pass, then sweeps each axis's bins from both ends to
-    /// price every split plane by the surface area heuristic: traversal cost plus each side's primitive count
-    /// times its area relative to the parent's.
+    /// price every split plane by the surface area heuristic: traversal cost plus each side's packet count
+    /// (<see cref="Packets"/>) times its area relative to the parent's.
     /// </summary>
     private Split FindBestSplit(in BvhNode node, Vector128<float> centroidMin, Vector128<float> centroidMax)
     {

@@ -366,10 +366,11 @@ internal sealed unsafe partial class Bvh
     /// <summary>
     /// Moeller-Trumbore on a packet's eight lanes at once, with exactly <see cref="Primitive.Intersect"/>'s
     /// arithmetic and comparisons lane by lane (so both give the same bits): each lane's distance if it is hit
-    /// nearer than <paramref name="tMax"/>, else +infinity. Unused lanes come out +infinity.
+    /// in front of the origin, else +infinity. Unused lanes come out +infinity. The ray's length is not tested
+    /// here: the callers compare every distance with it (or with a nearer hit) anyway.
     /// </summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    private static Vector256<float> IntersectPacket(PrimitivePacket* p, in RayLanes r, float tMax, out Vector256<float> u, out Vector256<float> v)
+    private static Vector256<float> IntersectPacket(PrimitivePacket* p, in RayLanes r, out Vector256<float> u, out Vector256<float> v)
     {
         Vector256<float> e2x = p->E2X, e2y = p->E2Y, e2z = p->E2Z, e1x = p->E1X, e1y = p->E1Y, e1z = p->E1Z;
         Vector256<float> px = r.DY * e2z - r.DZ * e2y, py = r.DZ * e2x - r.DX * e2z, pz = r.DX * e2y - r.DY * e2x;
@@ -388,16 +389,17 @@ internal sealed unsafe partial class Bvh
         Vector256<float> hit = Vector256.GreaterThanOrEqual(Vector256.Abs(det), Vector256.Create(1e-12f))
             & Vector256.GreaterThanOrEqual(u, zero) & Vector256.LessThanOrEqual(u, one)
             & Vector256.GreaterThanOrEqual(v, zero) & Vector256.LessThanOrEqual(w, one)
-            & Vector256.GreaterThan(t, zero) & Vector256.LessThan(t, Vector256.Create(tMax));
+            & Vector256.GreaterThan(t, zero);
         return Vector256.ConditionalSelect(hit, t, Vector256.Create(float.PositiveInfinity));
     }
 
     /// <summary>
     /// The sphere test on a sphere packet's eight lanes, with exactly <see cref="Primitive"/>'s sphere
-    /// arithmetic lane by lane: each lane's distance if it is hit nearer than <paramref name="tMax"/>, else +infinity.
+    /// arithmetic lane by lane: each lane's nearest distance in front of the origin, else +infinity (the ray's
+    /// length is left to the callers, as in <see cref="IntersectPacket"/>).
     /// </summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    private static Vector256<float> IntersectSpherePacket(PrimitivePacket* p, in RayLanes r, float tMax)
+    private static Vector256<float> IntersectSpherePacket(PrimitivePacket* p, in RayLanes r)
     {
         Vector256<float> ox = p->AX - r.OX, oy = p->AY - r.OY, oz = p->AZ - r.OZ;
         Vector256<float> b = ox * r.DX + oy * r.DY + oz * r.DZ;
@@ -405,11 +407,10 @@ internal sealed unsafe partial class Bvh
         Vector256<float> h = p->E1X - (qx * qx + qy * qy + qz * qz);
         Vector256<float> meets = Vector256.GreaterThanOrEqual(h, Vector256<float>.Zero);
         h = Vector256.Sqrt(h);
-        Vector256<float> zero = Vector256<float>.Zero, limit = Vector256.Create(tMax);
+        Vector256<float> zero = Vector256<float>.Zero;
         Vector256<float> near = b - h, far = b + h;
-        Vector256<float> nearHit = Vector256.GreaterThan(near, zero) & Vector256.LessThan(near, limit);
-        Vector256<float> farHit = Vector256.GreaterThan(far, zero) & Vector256.LessThan(far, limit);
-        Vector256<float> t = Vector256.ConditionalSelect(nearHit, near, Vector256.ConditionalSelect(farHit, far, Vector256.Create(float.PositiveInfinity)));
+        Vector256<float> t = Vector256.ConditionalSelect(Vector256.GreaterThan(near, zero), near,
+            Vector256.ConditionalSelect(Vector256.GreaterThan(far, zero), far, Vector256.Create(float.PositiveInfinity)));
         return Vector256.ConditionalSelect(meets, t, Vector256.Create(float.PositiveInfinity));
     }
 
@@ -457,7 +458,7 @@ internal sealed unsafe partial class Bvh
             {
                 do
                 {
-                    IntersectLeaf(packets + ~children[BitOperations.TrailingZeroCount(leaves)], in lanes, tMax, ref best);
+                    IntersectLeaf(packets + ~children[BitOperations.TrailingZeroCount(leaves)], in lanes, ref best);
                     leaves &= leaves - 1;
                 } while (leaves != 0);
                 tBest = best.Nearest().ToScalar();
@@ -548,20 +549,20 @@ internal sealed unsafe partial class Bvh
 
     /// <summary>Each lane's distance to a packet of either kind (see <see cref="IntersectPacket"/>); a sphere's u and v are 0.</summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    private static Vector256<float> IntersectAnyPacket(PrimitivePacket* packet, in RayLanes lanes, float tMax, out Vector256<float> u, out Vector256<float> v)
+    private static Vector256<float> IntersectAnyPacket(PrimitivePacket* packet, in RayLanes lanes, out Vector256<float> u, out Vector256<float> v)
     {
-        if ((packet->Flags & PrimitivePacket.Spheres) == 0) return IntersectPacket(packet, in lanes, tMax, out u, out v);
+        if ((packet->Flags & PrimitivePacket.Spheres) == 0) return IntersectPacket(packet, in lanes, out u, out v);
         u = v = Vector256<float>.Zero;
-        return IntersectSpherePacket(packet, in lanes, tMax);
+        return IntersectSpherePacket(packet, in lanes);
     }
 
-    /// <summary>Tests a leaf's packets, keeping each lane's nearest hit in <paramref name="best"/>.</summary>
+    /// <summary>Tests a leaf's packets, keeping each lane's nearest hit in <paramref name="best"/> (which starts at the ray's length).</summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    private static void IntersectLeaf(PrimitivePacket* packet, in RayLanes lanes, float tMax, ref Hit best)
+    private static void IntersectLeaf(PrimitivePacket* packet, in RayLanes lanes, ref Hit best)
     {
         while (true)
         {
-            Vector256<float> t = IntersectAnyPacket(packet, in lanes, tMax, out Vector256<float> u, out Vector256<float> v);
+            Vector256<float> t = IntersectAnyPacket(packet, in lanes, out Vector256<float> u, out Vector256<float> v);
             Vector256<float> nearer = Vector256.LessThan(t, best.T);
             best.T = Vector256.ConditionalSelect(nearer, t, best.T);
             best.U = Vector256.ConditionalSelect(nearer, u, best.U);
@@ -578,7 +579,7 @@ internal sealed unsafe partial class Bvh
     {
         while (true)
         {
-            Vector256<float> t = IntersectAnyPacket(packet, in lanes, tMax, out _, out _);
+            Vector256<float> t = IntersectAnyPacket(packet, in lanes, out _, out _);
             if (Vector256.LessThan(t, Vector256.Create(tMax)).ExtractMostSignificantBits() != 0) return true;
             if ((packet->Flags & PrimitivePacket.MoreFollows) == 0) return false;
             packet++;
