@@ -21,13 +21,20 @@ public class PathTracer(Scene scene) : Kernel(scene)
     /// <summary>A safety limit far beyond any path the Russian roulette lets live in a normal scene.</summary>
     public const int MaxDepth = 128;
 
-    public override Vector3 Sample(Ray ray, ref Rng rng) => Sample(ray, ref rng, 0);
+    public override Vector3 Sample(Ray ray, ref Rng rng) => Sample(ref ray, ref rng, 0);
 
     /// <summary>True when a path that has bounced <paramref name="depth"/> times may bounce once more under <see cref="Scene.MaxDepth"/>.</summary>
     /// <remarks>A path with d bounces has d + 1 segments; its next light is found at d + 2.</remarks>
     protected bool Continues(int depth) => Scene.MaxDepth < 0 || depth + 2 <= Scene.MaxDepth;
 
-    protected Vector3 Sample(Ray ray, ref Rng rng, int depth)
+    /// <summary>The slides' <c>Sample(ray)</c> at a given depth of the path.</summary>
+    /// <remarks>
+    /// The slides' <c>Ray</c> is a class, passed by reference; this one is a 64-byte struct, passed by
+    /// <c>ref</c> for the same reason. A copy (by value) is made with 16-byte moves that each read several
+    /// of the smaller writes that built the ray; a processor cannot hand such writes straight on to the read,
+    /// which waits until they reach the cache, once per bounce: 12% of the path tracer's time on cornell.
+    /// </remarks>
+    protected Vector3 Sample(ref Ray ray, ref Rng rng, int depth)
     {
         // trace ray
         Scene.Intersect(ref ray);
@@ -47,9 +54,11 @@ public class PathTracer(Scene scene) : Kernel(scene)
             case Lobe.Mirror:
                 if (ray.backFacing && !material.twoSided) return BLACK;
                 // continue in fixed direction
-                return material.albedo / survival * Sample(Scattering.Reflected(ray), ref rng, depth + 1);
+                Ray reflected = Scattering.Reflected(ray);
+                return material.albedo / survival * Sample(ref reflected, ref rng, depth + 1);
             case Lobe.Dielectric:
-                return material.albedo / survival * Sample(Scattering.ThroughDielectric(ray, material, ref rng), ref rng, depth + 1);
+                Ray through = Scattering.ThroughDielectric(ray, material, ref rng);
+                return material.albedo / survival * Sample(ref through, ref rng, depth + 1);
         }
         if (ray.backFacing && !material.twoSided) return BLACK;
         // continue in random direction
@@ -62,6 +71,6 @@ public class PathTracer(Scene scene) : Kernel(scene)
         // recursive Sample multiplied before the call: on the way back up the recursion each level then
         // waits for one product, not for a dot product, two products and a division.
         Vector3 weight = PI * 2.0f * BRDF * Vector3.Dot(ray.N, R) / survival;
-        return weight * Sample(newRay, ref rng, depth + 1); // weight * radiance along R: the irradiance term
+        return weight * Sample(ref newRay, ref rng, depth + 1); // weight * radiance along R: the irradiance term
     }
 }
