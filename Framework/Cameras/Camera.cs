@@ -16,7 +16,7 @@ public enum FovAxis
 /// A pinhole camera at <see cref="Position"/> looking at <see cref="Target"/>, with a field of view in
 /// degrees along <see cref="Axis"/>. It is Mitsuba's <c>perspective</c> sensor with a <c>lookat</c>
 /// transform: image x runs to the camera's right (Cross(forward, up)), image y runs down, and each
-/// pixel is sampled uniformly over its area (a box filter).
+/// pixel is sampled as its <see cref="Filter"/> weighs the image (uniformly over its area unless told otherwise).
 /// </summary>
 public sealed class Camera
 {
@@ -25,6 +25,8 @@ public sealed class Camera
     public Vector3 Up { get; }
     public float FovDegrees { get; }
     public FovAxis Axis { get; }
+    /// <summary>How a pixel weighs the image around it (its film's <c>rfilter</c>); the box unless told otherwise.</summary>
+    public PixelFilter Filter { get; init; } = PixelFilter.Box;
 
     public Camera(Vector3 position, Vector3 target, Vector3 up, float fovDegrees, FovAxis axis = FovAxis.X)
     {
@@ -50,7 +52,7 @@ public sealed class Camera
     {
         Vector3 right = Right, forward = Forward, up = Vector3.Cross(right, forward);
         Vector3 delta = local.X * right + local.Y * up + local.Z * forward;
-        return new Camera(Position + delta, Target + delta, Up, FovDegrees, Axis);
+        return new Camera(Position + delta, Target + delta, Up, FovDegrees, Axis) { Filter = Filter };
     }
 
     /// <summary>The camera turned by <paramref name="yawDegrees"/> about its up vector and <paramref name="pitchDegrees"/> about its right.</summary>
@@ -63,7 +65,7 @@ public sealed class Camera
         Vector3 right = Vector3.Normalize(Vector3.Cross(forward, up));
         Vector3 pitched = Vector3.Transform(forward, Quaternion.CreateFromAxisAngle(right, pitchDegrees * MathF.PI / 180));
         if (MathF.Abs(Vector3.Dot(pitched, up)) < 0.99f) forward = pitched;
-        return new Camera(Position, Position + forward * distance, Up, FovDegrees, Axis);
+        return new Camera(Position, Position + forward * distance, Up, FovDegrees, Axis) { Filter = Filter };
     }
 
     /// <summary>The precomputed ray generator for an image of <paramref name="width"/> by <paramref name="height"/> pixels.</summary>
@@ -83,7 +85,7 @@ public sealed class Camera
         float tanY = tanX / aspect;
         Vector3 forward = Forward, right = Right, up = Vector3.Cross(right, forward);
         return new CameraView(Position, forward, right * (2 * tanX / width), up * (-2 * tanY / height),
-            forward - right * tanX + up * tanY, width, height);
+            forward - right * tanX + up * tanY, width, height, Filter);
     }
 }
 
@@ -91,11 +93,14 @@ public sealed class Camera
 public readonly struct CameraView
 {
     private readonly Vector3 position, pixelRight, pixelDown, topLeft;
+    private readonly PixelFilter filter;
     public readonly int Width, Height;
     public readonly Vector3 Forward;
 
-    internal CameraView(Vector3 position, Vector3 forward, Vector3 pixelRight, Vector3 pixelDown, Vector3 topLeft, int width, int height)
+    internal CameraView(Vector3 position, Vector3 forward, Vector3 pixelRight, Vector3 pixelDown, Vector3 topLeft, int width, int height,
+        PixelFilter filter)
     {
+        this.filter = filter;
         this.position = position;
         Forward = forward;
         this.pixelRight = pixelRight;
@@ -113,10 +118,14 @@ public readonly struct CameraView
         return new(position, d / MathF.Sqrt(d.X * d.X + d.Y * d.Y + d.Z * d.Z), Ray.NoLimit);
     }
 
-    /// <summary>The ray through a uniformly jittered point of pixel (<paramref name="px"/>, <paramref name="py"/>).</summary>
+    /// <summary>
+    /// The ray through a random point for pixel (<paramref name="px"/>, <paramref name="py"/>): uniform over the
+    /// pixel (the box), or distributed as the camera's <see cref="Camera.Filter"/> around its centre.
+    /// </summary>
     public Ray Generate(int px, int py, ref Rng rng)
     {
         float jx = rng.RandomFloat(), jy = rng.RandomFloat();
-        return Generate(px + jx, py + jy);
+        if (filter is null || filter.IsBox) return Generate(px + jx, py + jy);
+        return Generate(filter.Position(px, Width, jx), filter.Position(py, Height, jy));
     }
 }

@@ -14,7 +14,7 @@ namespace PathTracing.Scenes.Mitsuba;
 /// </summary>
 /// <remarks>
 /// Anything wrong is one <see cref="SceneLoadException"/> naming the file, the line and what was expected.
-/// Anything unsupported but harmless (an unknown property, a filter other than box) is a warning in
+/// Anything unsupported but harmless (an unknown property, a Mitchell filter) is a warning in
 /// <see cref="Scene.Warnings"/>, and loading goes on.
 /// </remarks>
 public static class MitsubaLoader
@@ -201,20 +201,23 @@ public static class MitsubaLoader
             Vector3 left = Vector3.TransformNormal(Vector3.UnitX, toWorld);
             if (Vector3.Dot(left, Vector3.Cross(up, forward)) < 0)
                 context.Warn(element, "the sensor's to_world mirrors the image; the camera is not mirrored");
+            // Mitsuba's film, when none is given, is an hdrfilm with its default (Gaussian) filter.
+            PixelFilter filter = PixelFilter.Gaussian();
+            foreach ((XElement film, _) in plugin.ChildrenOf("film")) filter = Film(film, scene);
             try
             {
-                scene.Camera = new Camera(position, position + forward, up, fov, axis);
+                scene.Camera = new Camera(position, position + forward, up, fov, axis) { Filter = filter };
             }
             catch (ArgumentException e)
             {
                 throw context.Error(element, $"bad sensor: {e.Message}");
             }
-            foreach ((XElement film, _) in plugin.ChildrenOf("film")) Film(film, scene);
             foreach ((XElement sampler, _) in plugin.ChildrenOf("sampler")) Sampler(sampler, scene);
             plugin.WarnUnused();
         }
 
-        private void Film(XElement element, Scene scene)
+        /// <summary>The film's size and its pixel filter (Mitsuba's default, a Gaussian of standard deviation 0.5, when it names none).</summary>
+        private PixelFilter Film(XElement element, Scene scene)
         {
             var plugin = new MitsubaPlugin(context, element);
             if (plugin.Type != "hdrfilm") Unsupported(context, plugin, "hdrfilm");
@@ -225,15 +228,37 @@ public static class MitsubaLoader
             // A crop window renders part of the image: refused, not warned about.
             foreach (string crop in (string[])["crop_offset_x", "crop_offset_y", "crop_width", "crop_height"])
                 if (plugin.Has(crop)) throw context.Error(plugin.At(crop), $"{crop} is not supported; the whole film is rendered");
+            // Samples outside the film, for its edge pixels' filters (Mitsuba's default: none).
+            bool border = plugin.Boolean("sample_border", false);
+            PixelFilter pixelFilter = PixelFilter.Gaussian(sampleBorder: border);
             foreach ((XElement filter, _) in plugin.ChildrenOf("rfilter"))
             {
                 var rfilter = new MitsubaPlugin(context, filter);
                 rfilter.CheckChildren();
-                if (rfilter.Type != "box")
-                    context.Warn(filter, $"rfilter \"{MitsubaContext.Shorten(rfilter.Type)}\" is not supported; pixels are box filtered");
+                try
+                {
+                    pixelFilter = rfilter.Type switch
+                    {
+                        "box" => PixelFilter.Box,
+                        "gaussian" => PixelFilter.Gaussian(rfilter.Float("stddev", 0.5f), border),
+                        "tent" => PixelFilter.Tent(rfilter.Float("radius", 1f), border),
+                        _ => null!,
+                    };
+                }
+                catch (ArgumentException e)
+                {
+                    throw context.Error(filter, $"bad rfilter: {e.Message}");
+                }
+                if (pixelFilter is null)
+                {
+                    // Mitchell, Catmull-Rom and Lanczos have negative lobes, which cannot be sampled as a density.
+                    context.Warn(filter, $"rfilter \"{MitsubaContext.Shorten(rfilter.Type)}\" is not supported; pixels are filtered by a Gaussian (stddev 0.5), the nearest supported");
+                    pixelFilter = PixelFilter.Gaussian(sampleBorder: border);
+                }
                 rfilter.WarnUnused();
             }
             plugin.WarnUnused();
+            return pixelFilter;
         }
 
         private void Sampler(XElement element, Scene scene)

@@ -124,18 +124,48 @@ public sealed class MitsubaLoaderTests : IDisposable
     {
         Scene scene = Load("""
             <sensor type="perspective"><string name="something_unknown" value="1"/>
-              <film type="hdrfilm"><boolean name="sample_border" value="true"/><rfilter type="gaussian"/></film>
+              <film type="hdrfilm"><string name="pixel_format" value="rgb"/><rfilter type="mitchell"/></film>
               <sampler type="stratified"><integer name="sample_count" value="8"/></sampler>
             </sensor>
             <shape type="sphere" colour="red"/>
             """);
         Assert.Equal(8, scene.DefaultSamplesPerPixel);
         Assert.Contains(scene.Warnings, w => w.Contains("something_unknown") && w.Contains(":2:"));
-        Assert.Contains(scene.Warnings, w => w.Contains("sample_border") && w.Contains(":3:"));
-        Assert.Contains(scene.Warnings, w => w.Contains("rfilter \"gaussian\""));
+        Assert.Contains(scene.Warnings, w => w.Contains("pixel_format") && w.Contains(":3:"));
+        Assert.Contains(scene.Warnings, w => w.Contains("rfilter \"mitchell\"") && w.Contains("Gaussian"));
         Assert.Contains(scene.Warnings, w => w.Contains("sampler \"stratified\""));
         Assert.Contains(scene.Warnings, w => w.Contains("attribute 'colour'") && w.Contains(":6:"));
         Assert.Single(scene.Objects);
+    }
+
+    [Fact]
+    public void The_film_s_rfilter_sets_the_camera_s_pixel_filter_a_Gaussian_unless_told_otherwise()
+    {
+        static PixelFilter FilterOf(Scene scene) => scene.Camera.Filter;
+        string Sensor(string film) => $"""<sensor type="perspective"><float name="fov" value="40"/>{film}</sensor>""";
+        // Mitsuba's default, with no rfilter and with no film at all: a Gaussian of standard deviation 0.5 (radius 2).
+        foreach (string body in new[] { Sensor("""<film type="hdrfilm"/>"""), Sensor("") })
+        {
+            PixelFilter filter = FilterOf(Load(body));
+            Assert.False(filter.IsBox);
+            Assert.Equal(2f, filter.Radius);
+            Assert.Contains("gaussian", filter.Name);
+        }
+        Assert.True(FilterOf(Load(Sensor("""<film type="hdrfilm"><rfilter type="box"/></film>"""))).IsBox);
+        Assert.Equal(1f, FilterOf(Load(Sensor("""<film type="hdrfilm"><rfilter type="gaussian"><float name="stddev" value="0.25"/></rfilter></film>"""))).Radius);
+        PixelFilter tent = FilterOf(Load(Sensor("""<film type="hdrfilm"><rfilter type="tent"><float name="radius" value="1.5"/></rfilter></film>""")));
+        Assert.Equal((1.5f, "tent (radius 1.5)"), (tent.Radius, tent.Name));
+        Assert.Equal(1f, FilterOf(Load(Sensor("""<film type="hdrfilm"><rfilter type="tent"/></film>"""))).Radius);
+        Assert.False(FilterOf(Load(Sensor("""<film type="hdrfilm"/>"""))).SampleBorder);
+        Scene border = Load(Sensor("""<film type="hdrfilm"><boolean name="sample_border" value="true"/></film>"""));
+        Assert.True(FilterOf(border).SampleBorder);
+        Assert.DoesNotContain(border.Warnings, w => w.Contains("sample_border"));
+        // The filter survives the window's camera moves.
+        Assert.Same(FilterOf(border), border.Camera.Moved(Vector3.UnitX).Turned(10, 5).Filter);
+        Fails(Sensor("""
+            <film type="hdrfilm">
+            <rfilter type="gaussian"><float name="stddev" value="-1"/></rfilter></film>
+            """), 3, "standard deviation -1 must be positive");
     }
 
     [Fact]
