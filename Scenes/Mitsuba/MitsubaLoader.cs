@@ -129,8 +129,9 @@ public static class MitsubaLoader
                 context.Warn(root, "<scene> has no version; read as version 3");
                 return;
             }
+            // Mitsuba 3 reads version 2 files as they are (it rewrites only older ones, whose names differ).
             string major = version.Split('.')[0].Trim();
-            if (major != "3") throw context.Error(root, $"scene version \"{MitsubaContext.Shorten(version)}\" is not supported; expected 3.x (Mitsuba 3)");
+            if (major != "3" && major != "2") throw context.Error(root, $"scene version \"{MitsubaContext.Shorten(version)}\" is not supported; expected 2.x or 3.x (Mitsuba 2 or 3)");
         }
 
         private static void Unsupported(MitsubaContext context, MitsubaPlugin plugin, params string[] supported) =>
@@ -174,7 +175,7 @@ public static class MitsubaLoader
             if (plugin.Has("fov"))
             {
                 fov = plugin.Float("fov", 90);
-                axisName = plugin.String("fov_axis") ?? "x";
+                axisName = (plugin.String("fov_axis") ?? "x").ToLowerInvariant(); // Mitsuba ignores its case
             }
             else
             {
@@ -203,6 +204,9 @@ public static class MitsubaLoader
                 context.Warn(element, "the sensor's to_world mirrors the image; the camera is not mirrored");
             // Mitsuba's film, when none is given, is an hdrfilm with its default (Gaussian) filter.
             PixelFilter filter = PixelFilter.Gaussian();
+            // Mitsuba's sensor without a film has its default one: 768 x 576 (which also sets the aspect the fov
+            // is measured with); without a sampler, 4 samples per pixel.
+            (scene.DefaultWidth, scene.DefaultHeight, scene.DefaultSamplesPerPixel) = (768, 576, 4);
             foreach ((XElement film, _) in plugin.ChildrenOf("film")) filter = Film(film, scene);
             try
             {
@@ -225,9 +229,11 @@ public static class MitsubaLoader
             // Mitsuba's defaults: 768 x 576.
             scene.DefaultWidth = plugin.Integer("width", 768, 1, MaxFilmSize);
             scene.DefaultHeight = plugin.Integer("height", 576, 1, MaxFilmSize);
-            // A crop window renders part of the image: refused, not warned about.
-            foreach (string crop in (string[])["crop_offset_x", "crop_offset_y", "crop_width", "crop_height"])
-                if (plugin.Has(crop)) throw context.Error(plugin.At(crop), $"{crop} is not supported; the whole film is rendered");
+            // A crop window renders part of the image: refused, not warned about (unless it is the whole film).
+            (string Name, int Whole)[] crops = [("crop_offset_x", 0), ("crop_offset_y", 0), ("crop_width", scene.DefaultWidth), ("crop_height", scene.DefaultHeight)];
+            foreach ((string crop, int whole) in crops)
+                if (plugin.Has(crop) && plugin.Integer(crop, whole, 0, MaxFilmSize) != whole)
+                    throw context.Error(plugin.At(crop), $"{crop} is not supported; the whole film is rendered");
             // Samples outside the film, for its edge pixels' filters (Mitsuba's default: none).
             bool border = plugin.Boolean("sample_border", false);
             PixelFilter pixelFilter = PixelFilter.Gaussian(sampleBorder: border);
@@ -346,13 +352,31 @@ public static class MitsubaLoader
                 return value;
             }
             string medium = plugin.String(name)!;
-            return medium switch
+            // Mitsuba's table of media (its ior.h), whose names it compares in lower case.
+            return medium.ToLowerInvariant() switch
             {
                 "vacuum" => 1.0f,
+                "helium" => 1.000036f,
+                "hydrogen" => 1.000132f,
                 "air" => 1.000277f,
+                "carbon dioxide" => 1.00045f,
                 "water" => 1.3330f,
+                "acetone" => 1.36f,
+                "ethanol" => 1.361f,
+                "carbon tetrachloride" => 1.461f,
+                "glycerol" => 1.4729f,
+                "benzene" => 1.501f,
+                "silicone oil" => 1.52045f,
+                "bromine" => 1.661f,
+                "water ice" => 1.31f,
+                "fused quartz" => 1.458f,
+                "pyrex" => 1.470f,
                 "acrylic glass" => 1.49f,
+                "polypropylene" => 1.49f,
                 "bk7" => 1.5046f,
+                "sodium chloride" => 1.544f,
+                "amber" => 1.55f,
+                "pet" => 1.5750f,
                 "diamond" => 2.419f,
                 _ => throw context.Error(plugin.Element, $"{name} \"{MitsubaContext.Shorten(medium)}\" is not a known medium; give a number"),
             };
@@ -427,7 +451,7 @@ public static class MitsubaLoader
             if (plugin.Type != "area") Unsupported(context, plugin, "area");
             plugin.CheckChildren();
             // Mitsuba's area light emits radiance 1 unless told, from the front only.
-            Material light = PathTracing.Material.Light(plugin.Color("radiance", Vector3.One), plugin.Id ?? $"light ({shapeName})");
+            Material light = PathTracing.Material.Light(plugin.Color("radiance", Vector3.One, emitter: true), plugin.Id ?? $"light ({shapeName})");
             plugin.WarnUnused();
             Validate(light, element);
             return light;
@@ -440,7 +464,7 @@ public static class MitsubaLoader
             if (plugin.Type == "area") throw context.Error(element, "an area emitter must be inside the <shape> that emits");
             if (plugin.Type != "constant") Unsupported(context, plugin, "constant");
             plugin.CheckChildren();
-            Vector3 radiance = plugin.Color("radiance", Vector3.One);
+            Vector3 radiance = plugin.Color("radiance", Vector3.One, emitter: true);
             if (!(radiance.X >= 0 && radiance.Y >= 0 && radiance.Z >= 0)) throw context.Error(element, $"radiance {radiance} must not be negative");
             scene.environment += radiance;
             plugin.WarnUnused();
@@ -466,7 +490,10 @@ public static class MitsubaLoader
         {
             Vector3 center = plugin.Point("center", Vector3.Zero);
             float radius = plugin.Float("radius", 1);
-            if (!(radius > 0)) throw context.Error(plugin.Element, $"radius {radius} must be positive");
+            if (!(radius != 0) || !float.IsFinite(radius)) throw context.Error(plugin.Element, $"radius {radius} must be a non-zero number");
+            // A negative radius mirrors the sphere (Mitsuba scales it by the radius): inside out, like a mirroring to_world.
+            bool mirrored = radius < 0;
+            radius = MathF.Abs(radius);
             Matrix4x4 m = plugin.Transform("to_world");
             Vector3 x = new(m.M11, m.M12, m.M13), y = new(m.M21, m.M22, m.M23), z = new(m.M31, m.M32, m.M33);
             float scale = x.Length();
@@ -478,7 +505,7 @@ public static class MitsubaLoader
             if (!similar)
                 throw context.Error(plugin.Element, "a sphere's to_world may only scale uniformly, rotate and translate (a sphere stays a sphere)");
             // As in Mitsuba, a mirroring to_world turns the sphere inside out, and flip_normals turns it back.
-            return new PathTracing.Sphere(Vector3.Transform(center, m), radius * scale, inward: FlipNormals(plugin) ^ (m.GetDeterminant() < 0));
+            return new PathTracing.Sphere(Vector3.Transform(center, m), radius * scale, inward: FlipNormals(plugin) ^ (m.GetDeterminant() < 0) ^ mirrored);
         }
 
         private Shape ObjMesh(MitsubaPlugin plugin)

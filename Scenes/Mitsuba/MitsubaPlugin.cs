@@ -155,18 +155,27 @@ internal sealed class MitsubaPlugin
         return e is null ? null : Value(e);
     }
 
-    /// <summary>A colour: <c>rgb</c> (three numbers, or one for grey), or a <c>float</c> or constant <c>spectrum</c> for grey.</summary>
-    public Vector3 Color(string name, Vector3 fallback)
+    /// <summary>
+    /// A colour: <c>rgb</c> (three numbers, or one for grey), or a <c>float</c>, <c>integer</c> or constant
+    /// <c>spectrum</c> for grey. On an <paramref name="emitter"/> a constant spectrum is, as in Mitsuba's RGB
+    /// modes, the sRGB colour of a flat spectrum (slightly pink: sRGB's white is D65's, not flat).
+    /// </summary>
+    public Vector3 Color(string name, Vector3 fallback, bool emitter = false)
     {
-        XElement? e = Get(name, "rgb", "float", "spectrum");
+        XElement? e = Get(name, "rgb", "float", "integer", "spectrum");
         if (e is null) return fallback;
         string text = Value(e);
         if (e.Name.LocalName == "rgb") return Named(name, () => context.Triple(e, "value", text, allowOne: true));
         float[] values = Named(name, () => context.Numbers(e, "value", text));
         if (values.Length != 1)
             throw context.Error(e, $"{name}: only a constant <{e.Name.LocalName}> (one number) is supported; use <rgb> for colours");
+        if (emitter && e.Name.LocalName == "spectrum") return values[0] * FlatSpectrumInSrgb;
         return new Vector3(values[0]);
     }
+
+    /// <summary>Mitsuba's xyz_to_srgb(1, 1, 1): the sRGB colour of a spectrum of 1 at every wavelength.</summary>
+    private static readonly Vector3 FlatSpectrumInSrgb = new(
+        3.240479f - 1.537150f - 0.498535f, -0.969256f + 1.875991f + 0.041556f, 0.055648f - 0.204043f + 1.057311f);
 
     /// <summary>A <c>point</c> or <c>vector</c> property.</summary>
     public Vector3 Point(string name, Vector3 fallback)
@@ -174,7 +183,8 @@ internal sealed class MitsubaPlugin
         XElement? e = Get(name, "point", "vector");
         if (e is null) return fallback;
         context.CheckAttributes(e, "name", "value", "x", "y", "z");
-        return Named(name, () => context.PointAttributes(e, 0));
+        // One value stands for all three, as in Mitsuba.
+        return Named(name, () => context.PointAttributes(e, 0, allowOneValue: true));
     }
 
     /// <summary>A <c>transform</c> property (identity when absent).</summary>

@@ -34,7 +34,7 @@ internal static class MitsubaTransform
     private static Matrix4x4 Translate(MitsubaContext context, XElement step)
     {
         context.CheckAttributes(step, "x", "y", "z", "value");
-        Vector3 t = context.PointAttributes(step, 0);
+        Vector3 t = context.PointAttributes(step, 0, allowOneValue: true);
         return Transforms.Translate(t.X, t.Y, t.Z);
     }
 
@@ -46,15 +46,28 @@ internal static class MitsubaTransform
         return Transforms.Scale(s.X, s.Y, s.Z);
     }
 
-    /// <summary>A right-handed rotation by <c>angle</c> degrees about the axis (<c>x</c>, <c>y</c>, <c>z</c>, or <c>value</c>).</summary>
+    /// <summary>
+    /// A right-handed rotation by <c>angle</c> degrees about the axis (<c>x</c>, <c>y</c>, <c>z</c>, or <c>value</c>),
+    /// by Rodrigues' formula on the axis as given, as Mitsuba builds it: Mitsuba does not normalise the axis, so
+    /// one that is not of unit length also scales and shears, and so it does here.
+    /// </summary>
     private static Matrix4x4 Rotate(MitsubaContext context, XElement step)
     {
         context.CheckAttributes(step, "x", "y", "z", "value", "angle");
         string angleText = context.Attribute(step, "angle") ?? throw context.Error(step, "<rotate> needs an 'angle' in degrees");
         float angle = context.Float(step, "angle", angleText);
-        Vector3 axis = context.PointAttributes(step, 0);
+        Vector3 axis = context.PointAttributes(step, 0, allowOneValue: true);
         if (!(axis.Length() > 0) || !float.IsFinite(axis.Length())) throw context.Error(step, "<rotate> needs a non-zero axis (x, y, z)");
-        return Transforms.Rotate(axis, angle);
+        // A unit axis: the same matrix, to the bit, as the C# scenes' Transforms.Rotate (the built-in cornell matches its file).
+        if (MathF.Abs(axis.LengthSquared() - 1) <= 1e-6f) return Transforms.Rotate(axis, angle);
+        double radians = angle * Math.PI / 180, s = Math.Sin(radians), c = Math.Cos(radians), k = 1 - c;
+        double x = axis.X, y = axis.Y, z = axis.Z;
+        // Rows of the matrix acting on column vectors, transposed for System.Numerics's row vectors.
+        return Matrix4x4.Transpose(new Matrix4x4(
+            (float)(c + x * x * k), (float)(x * y * k - z * s), (float)(x * z * k + y * s), 0,
+            (float)(y * x * k + z * s), (float)(c + y * y * k), (float)(y * z * k - x * s), 0,
+            (float)(z * x * k - y * s), (float)(z * y * k + x * s), (float)(c + z * z * k), 0,
+            0, 0, 0, 1));
     }
 
     /// <summary>
@@ -96,12 +109,16 @@ internal static class MitsubaTransform
         return new Vector3(n.X * n.X * a * sign + 1, b * sign, -n.X * sign);
     }
 
-    /// <summary>Sixteen numbers, row by row, of a matrix acting on column vectors (Mitsuba's convention): the transpose of System.Numerics's.</summary>
+    /// <summary>
+    /// Sixteen numbers, row by row, of a matrix acting on column vectors (Mitsuba's convention): the transpose of
+    /// System.Numerics's. Nine numbers are the 3 x 3 linear part, with no translation.
+    /// </summary>
     private static Matrix4x4 Matrix(MitsubaContext context, XElement step)
     {
         context.CheckAttributes(step, "value");
         float[] m = context.Numbers(step, "value", context.RequireAttribute(step, "value"));
-        if (m.Length != 16) throw context.Error(step, $"<matrix> needs 16 numbers, found {m.Length}");
+        if (m.Length == 9) m = [m[0], m[1], m[2], 0, m[3], m[4], m[5], 0, m[6], m[7], m[8], 0, 0, 0, 0, 1];
+        if (m.Length != 16) throw context.Error(step, $"<matrix> needs 16 numbers (or 9), found {m.Length}");
         return Matrix4x4.Transpose(new Matrix4x4(
             m[0], m[1], m[2], m[3],
             m[4], m[5], m[6], m[7],

@@ -127,6 +127,17 @@ public static class ObjLoader
             }
             return new Mesh(used, indices, null, faceNormals: true, name);
         }
+        // With the file's normals, Mitsuba takes a triangle's front from them (the shading frame), not from the
+        // order of its corners: a triangle wound against its normals is turned to agree with them.
+        for (int t = 0; t + 2 < corners.Count; t += 3)
+        {
+            (int V, int N) a = corners[t], b = corners[t + 1], c = corners[t + 2];
+            if (a.N < 0 && b.N < 0 && c.N < 0) continue;
+            Vector3 shading = (a.N >= 0 ? fileNormals[a.N] : Vector3.Zero) + (b.N >= 0 ? fileNormals[b.N] : Vector3.Zero)
+                + (c.N >= 0 ? fileNormals[c.N] : Vector3.Zero);
+            Vector3 winding = Vector3.Cross(positions[b.V] - positions[a.V], positions[c.V] - positions[a.V]);
+            if (Vector3.Dot(shading, winding) < 0) (corners[t + 1], corners[t + 2]) = (c, b);
+        }
         Vector3[]? computed = null;
         foreach (var corner in corners)
         {

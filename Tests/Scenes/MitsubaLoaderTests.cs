@@ -169,6 +169,37 @@ public sealed class MitsubaLoaderTests : IDisposable
     }
 
     [Fact]
+    public void Valid_Mitsuba_spellings_are_read_as_Mitsuba_reads_them()
+    {
+        // Version 2 files load unchanged.
+        Assert.Single(SceneLibrary.Load(folder.Write("v2.xml", "<scene version=\"2.1.0\"><shape type=\"sphere\"/></scene>")).Objects);
+        // fov_axis and medium names in any case; the whole table of media.
+        Scene upper = Load("""<sensor type="perspective"><float name="fov" value="40"/><string name="fov_axis" value="Y"/></sensor>""");
+        Assert.Equal(FovAxis.Y, upper.Camera.Axis);
+        float Ior(string medium) => Only(Load($"""<shape type="sphere"><bsdf type="dielectric"><string name="int_ior" value="{medium}"/></bsdf></shape>""")).Material.ior;
+        Assert.Equal(1.5046f / 1.000277f, Ior("BK7"), 1e-6f);
+        Assert.Equal(1.470f / 1.000277f, Ior("pyrex"), 1e-6f);
+        Assert.Equal(1.458f / 1.000277f, Ior("Fused Quartz"), 1e-6f);
+        // A constant spectrum on a reflectance is grey; on an emitter it is the sRGB colour of a flat spectrum, as in
+        // Mitsuba's RGB modes (xyz_to_srgb(1, 1, 1)); an <integer> is a grey too.
+        Assert.Equal(new Vector3(0.25f), Only(Load("""<shape type="sphere"><bsdf type="diffuse"><spectrum name="reflectance" value="0.25"/></bsdf></shape>""")).Material.albedo);
+        Assert.Equal(Vector3.One, Only(Load("""<shape type="sphere"><bsdf type="diffuse"><integer name="reflectance" value="1"/></bsdf></shape>""")).Material.albedo);
+        Vector3 pink = new(1.204794f, 0.948291f, 0.908916f);
+        Near(5 * pink, Only(Load("""<shape type="sphere"><emitter type="area"><spectrum name="radiance" value="5"/></emitter></shape>""")).Material.emittance, 1e-5f);
+        Near(2 * pink, Load("""<emitter type="constant"><spectrum name="radiance" value="2"/></emitter>""").environment, 1e-5f);
+        Near(new Vector3(5), Only(Load("""<shape type="sphere"><emitter type="area"><rgb name="radiance" value="5"/></emitter></shape>""")).Material.emittance);
+        // A sensor without a film or a sampler has Mitsuba's: 768 x 576, 4 samples per pixel.
+        Scene bare = Load("""<sensor type="perspective"><float name="fov" value="40"/></sensor>""");
+        Assert.Equal((768, 576, 4), (bare.DefaultWidth, bare.DefaultHeight, bare.DefaultSamplesPerPixel));
+        // A crop window that is the whole film crops nothing.
+        Scene whole = Load("""
+            <sensor type="perspective"><film type="hdrfilm"><integer name="width" value="40"/><integer name="height" value="30"/>
+              <integer name="crop_offset_x" value="0"/><integer name="crop_width" value="40"/><integer name="crop_height" value="30"/></film></sensor>
+            """);
+        Assert.Equal(40, whole.DefaultWidth);
+    }
+
+    [Fact]
     public void Diffuse_conductor_and_dielectric_become_one_sided_diffuse_mirror_and_glass()
     {
         Scene scene = Load("""
@@ -251,7 +282,13 @@ public sealed class MitsubaLoaderTests : IDisposable
         Fails("""<shape type="sphere"><transform name="to_world"><scale x="2"/></transform></shape>""", 2, "may only scale uniformly");
         Fails("""<shape type="disk"/>""", 2, "<shape type=\"disk\"> is not supported");
         Fails("""<shape type="rectangle"><transform name="to_world"><scale x="0"/></transform></shape>""", 2, "degenerate");
-        Fails("""<shape type="sphere"><float name="radius" value="-1"/></shape>""", 2, "radius -1 must be positive");
+        Fails("""<shape type="sphere"><float name="radius" value="0"/></shape>""", 2, "radius 0 must be a non-zero number");
+        // A negative radius mirrors the sphere, as in Mitsuba: inside out, unless flip_normals turns it back.
+        var negative = Assert.IsType<PathTracing.Sphere>(Only(Load("""<shape type="sphere"><float name="radius" value="-2"/></shape>""")).Shape);
+        Assert.Equal((2f, true), (negative.Radius, negative.Inward));
+        var back = Assert.IsType<PathTracing.Sphere>(Only(Load("""<shape type="sphere"><float name="radius" value="-2"/><boolean name="flip_normals" value="true"/></shape>""")).Shape);
+        Assert.False(back.Inward);
+        Near(new Vector3(3), Assert.IsType<PathTracing.Sphere>(Only(Load("""<shape type="sphere"><point name="center" value="3"/></shape>""")).Shape).Center);
     }
 
     /// <summary>
@@ -351,7 +388,18 @@ public sealed class MitsubaLoaderTests : IDisposable
         Assert.Equal(Scale(1, 2, 3), Of("""<scale value="1, 2, 3"/>"""));
         Assert.Equal(Scale(1, 2, 1), Of("""<scale y="2"/>"""));
         Assert.Equal(Translate(1, 2, 3), Of("""<translate value="1 2 3"/>"""));
-        Assert.Equal(Rotate(new Vector3(1, 1, 0), 30), Of("""<rotate x="1" y="1" angle="30"/>"""));
+        Assert.Equal(Rotate(Vector3.UnitY, 30), Of("""<rotate y="1" angle="30"/>"""));
+        Assert.Equal(Rotate(Vector3.UnitZ, -45), Of("""<rotate value="0 0 1" angle="-45"/>"""));
+        // Mitsuba does not normalise the axis: Rodrigues' formula on (1, 1, 0) at 90 degrees, worked by hand (for
+        // column vectors: cos I + (1 - cos) a a^T + sin [a]x), scales and shears as Mitsuba's does.
+        Matrix4x4 raw = Of("""<rotate x="1" y="1" angle="90"/>""");
+        Near(new Vector3(1, 1, -1), Vector3.TransformNormal(Vector3.UnitX, raw));
+        Near(new Vector3(1, 1, 1), Vector3.TransformNormal(Vector3.UnitY, raw));
+        Near(new Vector3(1, -1, 0), Vector3.TransformNormal(Vector3.UnitZ, raw));
+        // One value for all three axes, on translate and rotate as on scale.
+        Assert.Equal(Translate(2, 2, 2), Of("""<translate value="2"/>"""));
+        // Nine numbers: the linear part only.
+        Assert.Equal(Scale(2, 3, 4), Of("""<matrix value="2 0 0  0 3 0  0 0 4"/>"""));
         // Mitsuba's matrix is row-major for column vectors: its last column is the translation.
         Assert.Equal(Scale(2, 3, 4) * Translate(5, 6, 7), Of("""<matrix value="2 0 0 5  0 3 0 6  0 0 4 7  0 0 0 1"/>"""));
         Matrix4x4 look = Of("""<lookat origin="1, 2, 3" target="1, 2, 0" up="0, 1, 0"/>""");

@@ -23,6 +23,24 @@ public sealed class ObjLoaderTests
     }
 
     [Fact]
+    public void A_triangle_wound_against_its_file_normals_is_turned_to_face_them_as_Mitsuba_does()
+    {
+        static float WindingZ(Mesh mesh)
+        {
+            IReadOnlyList<Vector3> p = mesh.Positions;
+            IReadOnlyList<int> i = mesh.Indices;
+            return Vector3.Cross(p[i[1]] - p[i[0]], p[i[2]] - p[i[0]]).Z;
+        }
+        // Clockwise seen from +z, with normals that say +z: Mitsuba's front (its shading frame) is the normals' side.
+        const string Clockwise = Square + "vn 0 0 1\nf 1//1 3//1 2//1\n";
+        Assert.True(WindingZ(Parse(Clockwise)) > 0);
+        // Agreeing corners are left as they are; with face_normals the file's normals are not used and the winding stands.
+        Assert.True(WindingZ(Parse(Square + "vn 0 0 1\nf 1//1 2//1 3//1\n")) > 0);
+        Assert.True(WindingZ(Parse(Clockwise, faceNormals: true)) < 0);
+        Assert.True(WindingZ(Parse(Square + "f 1 3 2\n")) < 0);
+    }
+
+    [Fact]
     public void Polygons_are_split_into_triangle_fans()
     {
         Mesh quad = Parse(Square + "f 1 2 3 4\n", faceNormals: true);
