@@ -94,6 +94,7 @@ public readonly struct CameraView
 {
     private readonly Vector3 position, pixelRight, pixelDown, topLeft;
     private readonly PixelFilter filter;
+    private readonly bool box;
     public readonly int Width, Height;
     public readonly Vector3 Forward;
 
@@ -101,6 +102,7 @@ public readonly struct CameraView
         PixelFilter filter)
     {
         this.filter = filter;
+        box = filter.IsBox;
         this.position = position;
         Forward = forward;
         this.pixelRight = pixelRight;
@@ -125,7 +127,8 @@ public readonly struct CameraView
     public Ray Generate(int px, int py, ref Rng rng)
     {
         float jx = rng.RandomFloat(), jy = rng.RandomFloat();
-        if (filter is null || filter.IsBox) return Generate(px + jx, py + jy);
+        // A default CameraView (no camera made it) has no filter: the box, as for any camera not told otherwise.
+        if (box || filter is null) return Generate(px + jx, py + jy);
         return Generate(filter.Position(px, Width, jx), filter.Position(py, Height, jy));
     }
 }

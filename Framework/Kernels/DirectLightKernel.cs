@@ -17,7 +17,15 @@ public abstract class DirectLightKernel(Scene scene) : Kernel(scene)
         Scene.Intersect(ref ray);
         if (!ray.Hit) return Scene.environment;
         Material material = Scene.GetMaterial(ray);
-        if (material.isLight) return Scene.Emittance(ray);
+        if (material.isLight && !material.reflects) return Scene.Emittance(ray);
+        Vector3 reflected = Reflected(in ray, material, ref rng);
+        // a light that also reflects (a scene file's light with a bsdf, as Mitsuba has them) adds what it emits
+        return material.isLight ? Scene.Emittance(ray) + reflected : reflected;
+    }
+
+    /// <summary>The light the surface a ray hit reflects along it: through a mirror or glass, or diffusely (<see cref="DirectLight"/>).</summary>
+    private Vector3 Reflected(in Ray ray, Material material, ref Rng rng)
+    {
         switch (material.ChooseLobe(rng.RandomFloat()))
         {
             case Lobe.Mirror:

@@ -14,32 +14,39 @@ public class IterativePathTracer(Scene scene) : Kernel(scene)
     public override Vector3 Sample(Ray ray, ref Rng rng)
     {
         Vector3 throughput = Vector3.One;
+        // What the path has brought back so far: only a light that also reflects (a scene file's light with a
+        // bsdf) adds to it before the path ends.
+        Vector3 radiance = BLACK;
         for (int depth = 0; depth < PathTracer.MaxDepth; depth++)
         {
             Scene.Intersect(ref ray);
-            if (!ray.Hit) return throughput * Scene.environment;
+            if (!ray.Hit) return radiance + throughput * Scene.environment;
             Material material = Scene.GetMaterial(ray);
-            if (material.isLight) return throughput * Scene.Emittance(ray);
-            if (Scene.MaxDepth >= 0 && depth + 2 > Scene.MaxDepth) return BLACK;
+            if (material.isLight)
+            {
+                radiance += throughput * Scene.Emittance(ray);
+                if (!material.reflects) return radiance;
+            }
+            if (Scene.MaxDepth >= 0 && depth + 2 > Scene.MaxDepth) return radiance;
             float survival = MathF.Min(1f, MaxComponent(material.albedo));
-            if (rng.RandomFloat() >= survival) return BLACK;
+            if (rng.RandomFloat() >= survival) return radiance;
             throughput *= material.albedo / survival;
             switch (material.ChooseLobe(rng.RandomFloat()))
             {
                 case Lobe.Mirror:
-                    if (ray.backFacing && !material.twoSided) return BLACK;
+                    if (ray.backFacing && !material.twoSided) return radiance;
                     ray = Scattering.Reflected(ray);
                     continue;
                 case Lobe.Dielectric:
                     ray = Scattering.ThroughDielectric(ray, material, ref rng);
                     continue;
             }
-            if (ray.backFacing && !material.twoSided) return BLACK;
+            if (ray.backFacing && !material.twoSided) return radiance;
             Vector3 R = DiffuseReflection(ray.N, ref rng);
             // BRDF (albedo / pi) times cos_i over the density 1 / (2 pi); the albedo is already in the throughput.
             throughput *= 2.0f * Vector3.Dot(ray.N, R);
             ray = new Ray(ray.I + R * EPSILON, R);
         }
-        return BLACK;
+        return radiance;
     }
 }

@@ -34,6 +34,7 @@ public class PathTracer(Scene scene) : Kernel(scene)
     /// of the smaller writes that built the ray; a processor cannot hand such writes straight on to the read,
     /// which waits until they reach the cache, once per bounce: 12% of the path tracer's time on cornell.
     /// </remarks>
+    [System.Runtime.CompilerServices.MethodImpl(System.Runtime.CompilerServices.MethodImplOptions.AggressiveInlining)]
     protected Vector3 Sample(ref Ray ray, ref Rng rng, int depth)
     {
         // trace ray
@@ -42,7 +43,21 @@ public class PathTracer(Scene scene) : Kernel(scene)
         if (!ray.Hit) return Scene.environment;
         Material material = Scene.GetMaterial(ray);
         // terminate if we hit a light source
-        if (material.isLight) return Scene.Emittance(ray);
+        if (material.isLight)
+        {
+            if (!material.reflects) return Scene.Emittance(ray);
+            // a light that also reflects (a scene file's light with a bsdf, as Mitsuba has them) adds what it emits
+            return Scene.Emittance(ray) + Scatter(ref ray, material, ref rng, depth);
+        }
+        return Scatter(ref ray, material, ref rng, depth);
+    }
+
+    /// <summary>
+    /// The rest of the slides' <c>Sample</c>: what the surface the ray hit sends back along it, by Russian roulette
+    /// and one bounce. (Its calls of <c>Sample</c> are inlined: one call per bounce, as in one method.)
+    /// </summary>
+    private Vector3 Scatter(ref Ray ray, Material material, ref Rng rng, int depth)
+    {
         // a path may go on only while the next vertex keeps it within the scene's depth (Mitsuba's max_depth)
         if (depth >= MaxDepth || !Continues(depth)) return BLACK;
         // absorb the particle with probability 1 - albedo (slide 36); survivors carry 1 / survival more

@@ -30,6 +30,11 @@ public sealed class Material
     public Vector3 diffuse => albedo;
     /// <summary>True when the surface emits light (slide 31: <c>material.isLight</c>).</summary>
     public bool isLight => emittance != Vector3.Zero;
+    /// <summary>
+    /// True when the surface reflects or transmits some light. A light made by <see cref="Light"/> reflects nothing
+    /// (the slides' lights end the path); one from a scene file with a bsdf reflects as that bsdf does, as in Mitsuba.
+    /// </summary>
+    public bool reflects => albedo != Vector3.Zero;
     /// <summary>True for a pure mirror (slide 37: <c>material.isMirror</c>).</summary>
     public bool isMirror => reflectivity >= 1f;
     /// <summary>The probability of diffuse reflection: what is left after mirror and dielectric.</summary>

@@ -426,8 +426,13 @@ public static class MitsubaLoader
             if (emitters.Count == 1)
             {
                 material = AreaLight(emitters[0].Target, plugin.DisplayName);
-                if (bsdf is not null && (bsdf.albedo != Vector3.Zero || bsdf.reflectivity > 0 || bsdf.refractivity > 0))
-                    context.Warn(bsdfs[0].At, "the framework's lights reflect nothing; this shape's bsdf is ignored");
+                // A light with a bsdf reflects as that bsdf does, as in Mitsuba (without one it reflects nothing).
+                if (bsdf is not null)
+                    material = new Material
+                    {
+                        emittance = material.emittance, albedo = bsdf.albedo, reflectivity = bsdf.reflectivity,
+                        refractivity = bsdf.refractivity, ior = bsdf.ior, twoSided = bsdf.twoSided, Name = material.Name,
+                    };
             }
             else
             {

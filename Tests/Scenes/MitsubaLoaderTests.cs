@@ -168,6 +168,44 @@ public sealed class MitsubaLoaderTests : IDisposable
             """), 3, "standard deviation -1 must be positive");
     }
 
+    /// <summary>
+    /// A light with a bsdf reflects, as in Mitsuba (its Cornell box's light refs the white bsdf): a wide lit plane of
+    /// radiance 2 and reflectance 0.5 under a sky of radiance 1 reflects 0.5 x 1 and looks 2.5 in every kernel. The
+    /// image's mean is within 5 standard errors of 2.5 (the standard error from the per-pixel variance); without the
+    /// reflection it is 2, hundreds of standard errors off.
+    /// </summary>
+    [Theory]
+    [InlineData("method1")]
+    [InlineData("method2")]
+    [InlineData("pathtracer")]
+    [InlineData("pathtracer.iterative")]
+    public void A_light_with_a_bsdf_also_reflects_as_the_bsdf_does(string kernel)
+    {
+        Scene scene = Load("""
+            <sensor type="perspective"><float name="fov" value="30"/>
+              <transform name="to_world"><lookat origin="0, 0, 5" target="0, 0, 0" up="0, 1, 0"/></transform>
+              <film type="hdrfilm"><integer name="width" value="16"/><integer name="height" value="16"/><rfilter type="box"/></film>
+            </sensor>
+            <emitter type="constant"><rgb name="radiance" value="1"/></emitter>
+            <shape type="rectangle">
+              <transform name="to_world"><scale value="100"/></transform>
+              <bsdf type="diffuse"><rgb name="reflectance" value="0.5"/></bsdf>
+              <emitter type="area"><rgb name="radiance" value="2"/></emitter>
+            </shape>
+            """);
+        Assert.DoesNotContain(scene.Warnings, w => w.Contains("bsdf"));
+        Accumulator image = FrameRenderer.Render(KernelRegistry.Create(kernel, scene), scene.Camera, 16, 16, 256, seed: 3);
+        double mean = 0, variance = 0;
+        for (int y = 0; y < 16; y++)
+            for (int x = 0; x < 16; x++)
+            {
+                mean += image.Average(x, y).X / 256;
+                variance += image.VarianceOfMean(x, y).X / (256.0 * 256.0);
+            }
+        double error = Math.Sqrt(variance);
+        Assert.True(Math.Abs(mean - 2.5) <= 5 * error + 1e-6, $"{kernel}: mean {mean:F4}, expected 2.5 (standard error {error:F5})");
+    }
+
     [Fact]
     public void Valid_Mitsuba_spellings_are_read_as_Mitsuba_reads_them()
     {
@@ -433,8 +471,10 @@ public sealed class MitsubaLoaderTests : IDisposable
         Assert.Empty(scene.Warnings);
         Assert.Equal(new Vector3(17, 12, 4), Only(scene).Material.emittance);
         Assert.Equal(new Vector3(0.5f, 1, 2), scene.environment);
-        Assert.Contains(Load("""<shape type="sphere"><bsdf type="diffuse"/><emitter type="area"><rgb name="radiance" value="1"/></emitter></shape>""").Warnings,
-            w => w.Contains("bsdf is ignored"));
+        // A light with a bsdf reflects as it (see A_light_with_a_bsdf_also_reflects_as_the_bsdf_does); without one, nothing.
+        Material lit = Only(Load("""<shape type="sphere"><bsdf type="diffuse"/><emitter type="area"><rgb name="radiance" value="1"/></emitter></shape>""")).Material;
+        Assert.Equal((Vector3.One, new Vector3(0.5f), false), (lit.emittance, lit.albedo, lit.twoSided));
+        Assert.False(Only(Load("""<shape type="sphere"><emitter type="area"/></shape>""")).Material.reflects);
         Fails("""<emitter type="area"><rgb name="radiance" value="1"/></emitter>""", 2, "must be inside the <shape>");
         // Mitsuba's area light emits 1 unless told.
         Assert.Equal(Vector3.One, Only(Load("""<shape type="sphere"><emitter type="area"/></shape>""")).Material.emittance);
