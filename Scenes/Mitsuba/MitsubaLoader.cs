@@ -430,8 +430,13 @@ public static class MitsubaLoader
                 if (bsdf is not null)
                     material = new Material
                     {
-                        emittance = material.emittance, albedo = bsdf.albedo, reflectivity = bsdf.reflectivity,
-                        refractivity = bsdf.refractivity, ior = bsdf.ior, twoSided = bsdf.twoSided, Name = material.Name,
+                        emittance = material.emittance,
+                        albedo = bsdf.albedo,
+                        reflectivity = bsdf.reflectivity,
+                        refractivity = bsdf.refractivity,
+                        ior = bsdf.ior,
+                        twoSided = bsdf.twoSided,
+                        Name = material.Name,
                     };
             }
             else
