@@ -27,6 +27,8 @@ public sealed class Camera
     public FovAxis Axis { get; }
     /// <summary>How a pixel weighs the image around it (its film's <c>rfilter</c>); the box unless told otherwise.</summary>
     public PixelFilter Filter { get; init; } = PixelFilter.Box;
+    /// <summary>True when the image is mirrored left to right (a scene file's sensor whose to_world mirrors, as Mitsuba draws it).</summary>
+    public bool Mirrored { get; init; }
 
     public Camera(Vector3 position, Vector3 target, Vector3 up, float fovDegrees, FovAxis axis = FovAxis.X)
     {
@@ -52,7 +54,7 @@ public sealed class Camera
     {
         Vector3 right = Right, forward = Forward, up = Vector3.Cross(right, forward);
         Vector3 delta = local.X * right + local.Y * up + local.Z * forward;
-        return new Camera(Position + delta, Target + delta, Up, FovDegrees, Axis) { Filter = Filter };
+        return new Camera(Position + delta, Target + delta, Up, FovDegrees, Axis) { Filter = Filter, Mirrored = Mirrored };
     }
 
     /// <summary>The camera turned by <paramref name="yawDegrees"/> about its up vector and <paramref name="pitchDegrees"/> about its right.</summary>
@@ -65,7 +67,7 @@ public sealed class Camera
         Vector3 right = Vector3.Normalize(Vector3.Cross(forward, up));
         Vector3 pitched = Vector3.Transform(forward, Quaternion.CreateFromAxisAngle(right, pitchDegrees * MathF.PI / 180));
         if (MathF.Abs(Vector3.Dot(pitched, up)) < 0.99f) forward = pitched;
-        return new Camera(Position, Position + forward * distance, Up, FovDegrees, Axis) { Filter = Filter };
+        return new Camera(Position, Position + forward * distance, Up, FovDegrees, Axis) { Filter = Filter, Mirrored = Mirrored };
     }
 
     /// <summary>The precomputed ray generator for an image of <paramref name="width"/> by <paramref name="height"/> pixels.</summary>
@@ -84,6 +86,7 @@ public sealed class Camera
         };
         float tanY = tanX / aspect;
         Vector3 forward = Forward, right = Right, up = Vector3.Cross(right, forward);
+        if (Mirrored) right = -right;
         return new CameraView(Position, forward, right * (2 * tanX / width), up * (-2 * tanY / height),
             forward - right * tanX + up * tanY, width, height, Filter);
     }

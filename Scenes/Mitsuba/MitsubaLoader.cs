@@ -200,8 +200,8 @@ public static class MitsubaLoader
             Vector3 forward = Vector3.TransformNormal(Vector3.UnitZ, toWorld);
             Vector3 up = Vector3.TransformNormal(Vector3.UnitY, toWorld);
             Vector3 left = Vector3.TransformNormal(Vector3.UnitX, toWorld);
-            if (Vector3.Dot(left, Vector3.Cross(up, forward)) < 0)
-                context.Warn(element, "the sensor's to_world mirrors the image; the camera is not mirrored");
+            // A to_world that turns the camera's frame left-handed mirrors Mitsuba's image left to right.
+            bool mirrored = Vector3.Dot(left, Vector3.Cross(up, forward)) < 0;
             // Mitsuba's film, when none is given, is an hdrfilm with its default (Gaussian) filter.
             PixelFilter filter = PixelFilter.Gaussian();
             // Mitsuba's sensor without a film has its default one: 768 x 576 (which also sets the aspect the fov
@@ -210,7 +210,7 @@ public static class MitsubaLoader
             foreach ((XElement film, _) in plugin.ChildrenOf("film")) filter = Film(film, scene);
             try
             {
-                scene.Camera = new Camera(position, position + forward, up, fov, axis) { Filter = filter };
+                scene.Camera = new Camera(position, position + forward, up, fov, axis) { Filter = filter, Mirrored = mirrored };
             }
             catch (ArgumentException e)
             {

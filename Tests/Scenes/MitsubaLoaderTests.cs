@@ -207,6 +207,26 @@ public sealed class MitsubaLoaderTests : IDisposable
     }
 
     [Fact]
+    public void A_mirroring_sensor_transform_mirrors_the_image_as_Mitsuba_draws_it()
+    {
+        Camera CameraOf(string steps) => Load($"""
+            <sensor type="perspective"><float name="fov" value="40"/>
+              <transform name="to_world">{steps}<lookat origin="1, 2, 5" target="0, 0, 0" up="0, 1, 0"/></transform>
+              <film type="hdrfilm"><integer name="width" value="40"/><integer name="height" value="30"/></film></sensor>
+            """).Camera;
+        Camera plain = CameraOf(""), mirrored = CameraOf("""<scale x="-1"/>"""), upsideDown = CameraOf("""<scale y="-1"/>""");
+        Assert.Equal((false, true, true), (plain.Mirrored, mirrored.Mirrored, upsideDown.Mirrored));
+        CameraView p = plain.ForImage(40, 30), m = mirrored.ForImage(40, 30), u = upsideDown.ForImage(40, 30);
+        foreach ((float x, float y) in new[] { (0.5f, 0.5f), (10.25f, 20f), (39f, 7f) })
+        {
+            // Left and right swapped; and a flipped y only turns the image upside down, as in Mitsuba.
+            Near(p.Generate(40 - x, y).D, m.Generate(x, y).D);
+            Near(p.Generate(x, 30 - y).D, u.Generate(x, y).D);
+        }
+        Assert.True(mirrored.Moved(Vector3.UnitX).Turned(5, 0).Mirrored);
+    }
+
+    [Fact]
     public void Valid_Mitsuba_spellings_are_read_as_Mitsuba_reads_them()
     {
         // Version 2 files load unchanged.
