@@ -49,6 +49,18 @@ public sealed class Material
         return Lobe.Diffuse;
     }
 
+    /// <summary>A copy with the given properties changed (a scene file's two-sided wrapper, a light with a bsdf).</summary>
+    public Material With(Vector3? emittance = null, bool? twoSided = null, string? name = null) => new()
+    {
+        albedo = albedo,
+        emittance = emittance ?? this.emittance,
+        reflectivity = reflectivity,
+        refractivity = refractivity,
+        ior = ior,
+        twoSided = twoSided ?? this.twoSided,
+        Name = name ?? Name,
+    };
+
     public static Material Diffuse(Vector3 albedo, string name = "diffuse") => new() { albedo = albedo, Name = name };
 
     public static Material Light(Vector3 emittance, string name = "light") => new() { emittance = emittance, Name = name };

@@ -319,17 +319,7 @@ public static class MitsubaLoader
                     var nested = plugin.ChildrenOf("bsdf");
                     if (nested.Count != 1)
                         throw context.Error(element, $"twosided needs exactly one nested <bsdf>, found {nested.Count}");
-                    Material front = Material(nested[0].Target);
-                    material = new Material
-                    {
-                        albedo = front.albedo,
-                        emittance = front.emittance,
-                        reflectivity = front.reflectivity,
-                        refractivity = front.refractivity,
-                        ior = front.ior,
-                        twoSided = true,
-                        Name = name,
-                    };
+                    material = Material(nested[0].Target).With(twoSided: true, name: name);
                     break;
                 default:
                     throw UnsupportedType(context, plugin, "diffuse", "conductor", "dielectric", "twosided");
@@ -427,17 +417,7 @@ public static class MitsubaLoader
             {
                 material = AreaLight(emitters[0].Target, plugin.DisplayName);
                 // A light with a bsdf reflects as that bsdf does, as in Mitsuba (without one it reflects nothing).
-                if (bsdf is not null)
-                    material = new Material
-                    {
-                        emittance = material.emittance,
-                        albedo = bsdf.albedo,
-                        reflectivity = bsdf.reflectivity,
-                        refractivity = bsdf.refractivity,
-                        ior = bsdf.ior,
-                        twoSided = bsdf.twoSided,
-                        Name = material.Name,
-                    };
+                if (bsdf is not null) material = bsdf.With(emittance: material.emittance, name: material.Name);
             }
             else
             {
