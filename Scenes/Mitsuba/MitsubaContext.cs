@@ -31,7 +31,8 @@ internal sealed class MitsubaContext(string file)
     {
         string name = RawAttribute(element, "name") ?? throw Error(element, "<default> needs a 'name' attribute");
         string value = RawAttribute(element, "value") ?? throw Error(element, "<default> needs a 'value' attribute");
-        if (!defaults.TryAdd(name, value)) throw Error(element, $"default parameter '{name}' is given twice");
+        // As in Mitsuba, the first value of a name stands (so an earlier one overrides a later one).
+        if (!defaults.TryAdd(name, value)) Warn(element, $"default parameter '{name}' is given twice; the first value, \"{Shorten(defaults[name])}\", stands");
     }
 
     /// <summary>Registers an object's <c>id</c>, so any <c>ref</c> in the file can name it.</summary>

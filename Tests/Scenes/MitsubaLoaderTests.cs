@@ -511,7 +511,10 @@ public sealed class MitsubaLoaderTests : IDisposable
             """);
         Assert.Equal((48, 48, 32), (scene.DefaultWidth, scene.DefaultHeight, scene.DefaultSamplesPerPixel));
         Fails("""<shape type="sphere"><float name="radius" value="$nothing"/></shape>""", 2, "'$nothing'");
-        Fails("""<default name="a" value="1"/><default name="a" value="2"/>""", 2, "given twice");
+        // A name given twice keeps its first value, as in Mitsuba, with a warning.
+        Scene twice = Load("""<default name="r" value="3"/><default name="r" value="2"/><shape type="sphere"><float name="radius" value="$r"/></shape>""");
+        Assert.Equal(3f, Assert.IsType<PathTracing.Sphere>(Only(twice).Shape).Radius);
+        Assert.Contains(twice.Warnings, w => w.Contains("given twice") && w.Contains(":2:"));
     }
 
     [Fact]
