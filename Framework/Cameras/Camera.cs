@@ -49,17 +49,19 @@ public sealed class Camera
     public Vector3 Forward => Vector3.Normalize(Target - Position);
     public Vector3 Right => Vector3.Normalize(Vector3.Cross(Forward, Up));
 
-    /// <summary>The camera moved by <paramref name="local"/> (x right, y up, z forward) in its own frame.</summary>
+    /// <summary>The camera moved by <paramref name="local"/> (x right on the image, y up, z forward) in its own frame.</summary>
     public Camera Moved(Vector3 local)
     {
         Vector3 right = Right, forward = Forward, up = Vector3.Cross(right, forward);
-        Vector3 delta = local.X * right + local.Y * up + local.Z * forward;
+        // On a mirrored image the image's right is the camera's left.
+        Vector3 delta = local.X * (Mirrored ? -right : right) + local.Y * up + local.Z * forward;
         return new Camera(Position + delta, Target + delta, Up, FovDegrees, Axis) { Filter = Filter, Mirrored = Mirrored };
     }
 
-    /// <summary>The camera turned by <paramref name="yawDegrees"/> about its up vector and <paramref name="pitchDegrees"/> about its right.</summary>
+    /// <summary>The camera turned by <paramref name="yawDegrees"/> about its up vector (to the image's right) and <paramref name="pitchDegrees"/> about its right.</summary>
     public Camera Turned(float yawDegrees, float pitchDegrees)
     {
+        if (Mirrored) yawDegrees = -yawDegrees;
         Vector3 forward = Forward;
         float distance = (Target - Position).Length();
         Vector3 up = Vector3.Normalize(Up);

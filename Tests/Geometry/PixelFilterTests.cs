@@ -124,19 +124,22 @@ public class PixelFilterTests
     }
 
     /// <summary>
-    /// A light filling the view left of image column 1, nothing to its right: each column of a render is the share
-    /// of its filter that lies left of the edge, which a box gives as a step and a Gaussian or a tent as a ramp, cut
-    /// off at the image's left side (which column 0 feels). Each column's mean over its rows is within 5 of its
-    /// standard errors of the share computed here (32 columns; a false alarm about once in 50,000 runs at this
-    /// fixed seed). A Gaussian 10% too wide, or one not cut off at the side, misses by more than 5.
+    /// A light filling the view left of image column 1 (or, <paramref name="rows"/>, above image row 1), nothing
+    /// beyond: each column (row) of a render is the share of its filter that lies on the light's side of the edge,
+    /// which a box gives as a step and a Gaussian or a tent as a ramp, cut off at the image's side (which column or
+    /// row 0 feels). Each column's (row's) mean is within 5 of its standard errors of the share computed here (32 of
+    /// them; a false alarm about once in 50,000 runs at this fixed seed). A Gaussian 10% too wide, or one not cut off
+    /// at the side, misses by more than 5.
     /// </summary>
     [Theory]
-    [InlineData("box")]
-    [InlineData("gaussian")]
-    [InlineData("tent")]
-    public void A_render_through_the_filter_blurs_a_sharp_edge_by_the_filter(string name)
+    [InlineData("box", false)]
+    [InlineData("gaussian", false)]
+    [InlineData("tent", false)]
+    [InlineData("gaussian", true)]
+    public void A_render_through_the_filter_blurs_a_sharp_edge_by_the_filter(string name, bool rows)
     {
-        const int W = 32, H = 8, Spp = 8192, Edge = 1;
+        const int Long = 32, Short = 8, Spp = 8192, Edge = 1;
+        int W = rows ? Short : Long, H = rows ? Long : Short;
         (PixelFilter filter, Func<double, double> weight) = name switch
         {
             "box" => (PixelFilter.Box, (Func<double, double>)(x => Math.Abs(x) <= 0.5 ? 1 : 0)),
@@ -148,19 +151,28 @@ public class PixelFilterTests
         {
             Camera = new Camera(new Vector3(0, 0, Distance), Vector3.Zero, Vector3.UnitY, Fov) { Filter = filter },
         };
-        // The light's right edge where image column Edge starts: image x runs linearly across the plane z = 0.
-        float edgeX = (float)((Edge - W / 2.0) / (W / 2.0) * Distance * Math.Tan(Fov / 2 * Math.PI / 180));
-        scene.Add(new Rectangle(new Vector3(edgeX - 20, -20, 0), new Vector3(20, 0, 0), new Vector3(0, 40, 0)), Material.Light(Vector3.One));
-        Accumulator image = FrameRenderer.Render(new PathTracer(scene), scene.Camera, W, H, Spp, seed: 4);
-        for (int x = 0; x < W; x++)
+        // The light's edge where image column (row) Edge starts: image x and y run linearly across the plane z = 0.
+        double tanX = Math.Tan(Fov / 2 * Math.PI / 180), tanY = tanX * H / W;
+        if (rows)
         {
-            double centre = x + 0.5, low = Math.Max(-filter.Radius, -centre), high = Math.Min(filter.Radius, W - centre);
-            double share = name == "box" ? (x < Edge ? 1 : 0)
+            float edgeY = (float)((H / 2.0 - Edge) / (H / 2.0) * Distance * tanY);
+            scene.Add(new Rectangle(new Vector3(-20, edgeY, 0), new Vector3(40, 0, 0), new Vector3(0, 20, 0)), Material.Light(Vector3.One));
+        }
+        else
+        {
+            float edgeX = (float)((Edge - W / 2.0) / (W / 2.0) * Distance * tanX);
+            scene.Add(new Rectangle(new Vector3(edgeX - 20, -20, 0), new Vector3(20, 0, 0), new Vector3(0, 40, 0)), Material.Light(Vector3.One));
+        }
+        Accumulator image = FrameRenderer.Render(new PathTracer(scene), scene.Camera, W, H, Spp, seed: 4);
+        for (int i = 0; i < Long; i++)
+        {
+            double centre = i + 0.5, low = Math.Max(-filter.Radius, -centre), high = Math.Min(filter.Radius, Long - centre);
+            double share = name == "box" ? (i < Edge ? 1 : 0)
                 : Integral(weight, low, Math.Min(high, Edge - centre)) / Integral(weight, low, high);
             double mean = 0;
-            for (int y = 0; y < H; y++) mean += image.Average(x, y).X / H;
-            double error = Math.Sqrt(Math.Max(share * (1 - share), 1.0 / Spp) / (Spp * H));
-            Assert.True(Math.Abs(mean - share) <= 5 * error, $"{name}: column {x} is {mean:F4}, expected {share:F4} (standard error {error:F4})");
+            for (int j = 0; j < Short; j++) mean += (rows ? image.Average(j, i) : image.Average(i, j)).X / Short;
+            double error = Math.Sqrt(Math.Max(share * (1 - share), 1.0 / Spp) / (Spp * Short));
+            Assert.True(Math.Abs(mean - share) <= 5 * error, $"{name}: {(rows ? "row" : "column")} {i} is {mean:F4}, expected {share:F4} (standard error {error:F4})");
         }
     }
 }

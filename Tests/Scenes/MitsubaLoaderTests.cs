@@ -224,6 +224,12 @@ public sealed class MitsubaLoaderTests : IDisposable
             Near(p.Generate(x, 30 - y).D, u.Generate(x, y).D);
         }
         Assert.True(mirrored.Moved(Vector3.UnitX).Turned(5, 0).Mirrored);
+        // The window's moves follow the image: "right" moves and turns towards what the image shows on its right.
+        Vector3 imageRight = m.Generate(39.5f, 15).D - m.Generate(0.5f, 15).D;
+        Assert.True(Vector3.Dot(mirrored.Moved(Vector3.UnitX).Position - mirrored.Position, imageRight) > 0);
+        Assert.True(Vector3.Dot(mirrored.Turned(10, 0).Forward - mirrored.Forward, imageRight) > 0);
+        Vector3 plainRight = p.Generate(39.5f, 15).D - p.Generate(0.5f, 15).D;
+        Assert.True(Vector3.Dot(plain.Turned(10, 0).Forward - plain.Forward, plainRight) > 0);
     }
 
     [Fact]
