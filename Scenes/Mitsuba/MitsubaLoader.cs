@@ -395,9 +395,10 @@ public static class MitsubaLoader
                 "cube" => Cube(plugin),
                 "sphere" => Sphere(plugin),
                 "obj" => ObjMesh(plugin),
+                "disk" => Disk(plugin),
                 _ => null,
             };
-            Shape shape = made ?? throw UnsupportedType(context, plugin, "rectangle", "cube", "sphere", "obj");
+            Shape shape = made ?? throw UnsupportedType(context, plugin, "rectangle", "cube", "sphere", "obj", "disk");
             try
             {
                 shape.Validate();
@@ -496,6 +497,35 @@ public static class MitsubaLoader
                 throw context.Error(plugin.Element, "a sphere's to_world may only scale uniformly, rotate and translate (a sphere stays a sphere)");
             // As in Mitsuba, a mirroring to_world turns the sphere inside out, and flip_normals turns it back.
             return new PathTracing.Sphere(Vector3.Transform(center, m), radius * scale, inward: FlipNormals(plugin) ^ (m.GetDeterminant() < 0) ^ mirrored);
+        }
+
+        /// <summary>Triangles of the fan a disk becomes.</summary>
+        private const int DiskSegments = 256;
+
+        /// <summary>
+        /// Mitsuba's disk, the unit disk of the xy-plane facing +z moved by <c>to_world</c>, as a fan of
+        /// <see cref="DiskSegments"/> flat triangles. Their corners lie a little outside the circle, so that the fan's
+        /// area, and a disk light's power, is the disk's exactly; its outline is off the circle by less than 1e-4 of the
+        /// radius. (A light of many triangles is picked triangle by triangle by Method 2, uniformly, so a disk light
+        /// beside another light gets most of the light samples: unbiased, but noisier than one primitive would be.)
+        /// </summary>
+        private Shape Disk(MitsubaPlugin plugin)
+        {
+            Matrix4x4 toWorld = plugin.Transform("to_world");
+            float determinant = toWorld.GetDeterminant();
+            if (!(MathF.Abs(determinant) > 0) || !float.IsFinite(determinant))
+                throw context.Error(plugin.Element, "a disk's to_world must be invertible (it flattens the disk)");
+            double step = 2 * Math.PI / DiskSegments;
+            double ring = Math.Sqrt(Math.PI / (DiskSegments / 2.0 * Math.Sin(step)));
+            var positions = new Vector3[DiskSegments + 1];
+            var indices = new int[3 * DiskSegments];
+            for (int k = 0; k < DiskSegments; k++)
+            {
+                positions[k + 1] = new Vector3((float)(ring * Math.Cos(k * step)), (float)(ring * Math.Sin(k * step)), 0);
+                (indices[3 * k], indices[3 * k + 1], indices[3 * k + 2]) = (0, k + 1, (k + 1) % DiskSegments + 1);
+            }
+            Mesh disk = new Mesh(positions, indices, null, faceNormals: true, plugin.Id ?? "disk").Transformed(toWorld);
+            return FlipNormals(plugin) ? disk.Flipped() : disk;
         }
 
         private Shape ObjMesh(MitsubaPlugin plugin)

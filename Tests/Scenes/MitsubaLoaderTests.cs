@@ -232,6 +232,56 @@ public sealed class MitsubaLoaderTests : IDisposable
         Assert.True(Vector3.Dot(plain.Turned(10, 0).Forward - plain.Forward, plainRight) > 0);
     }
 
+    /// <summary>
+    /// Mitsuba's disk (the unit disk of the xy-plane facing +z) as a fan of triangles with the disk's area exactly,
+    /// and as a light: a floor of albedo 0.5 one unit below a facing disk light of radius 0.5 and radiance 1 is lit
+    /// with irradiance pi R^2 / (h^2 + R^2) below its centre, so it looks 0.5 x 0.25 / 1.25 = 0.1 there under Method 2
+    /// (within 5 standard errors of the 40,000-sample mean, from its own variance; the pixel sees a patch of floor
+    /// 0.01 wide, across which the light changes by less than 1e-5).
+    /// </summary>
+    [Fact]
+    public void A_disk_is_Mitsubas_unit_disk_and_lights_as_one()
+    {
+        static (double Area, Vector3 Normal, float MaxRadius) Measure(Mesh m)
+        {
+            double area = 0;
+            Vector3 normal = Vector3.Zero;
+            float radius = 0;
+            for (int t = 0; t < m.TriangleCount; t++)
+            {
+                Vector3 a = m.Positions[m.Indices[3 * t]], b = m.Positions[m.Indices[3 * t + 1]], c = m.Positions[m.Indices[3 * t + 2]];
+                Vector3 n = Vector3.Cross(b - a, c - a);
+                area += n.Length() / 2;
+                normal += n;
+                radius = MathF.Max(radius, MathF.Max(Vector3.Distance(b, m.Positions[m.Indices[0]]), Vector3.Distance(c, m.Positions[m.Indices[0]])));
+            }
+            return (area, Vector3.Normalize(normal), radius);
+        }
+        var unit = Measure(Assert.IsType<Mesh>(Only(Load("""<shape type="disk"/>""")).Shape));
+        Assert.Equal(Math.PI, unit.Area, 1e-5);
+        Near(Vector3.UnitZ, unit.Normal);
+        Assert.InRange(unit.MaxRadius, 1f, 1.0001f);
+        var moved = Measure(Assert.IsType<Mesh>(Only(Load("""
+            <shape type="disk"><boolean name="flip_normals" value="true"/>
+              <transform name="to_world"><scale value="2"/><rotate x="1" angle="90"/></transform></shape>
+            """)).Shape));
+        Assert.Equal(4 * Math.PI, moved.Area, 1e-4);
+        Near(Vector3.UnitY, moved.Normal); // +z turned to -y by the rotation, then flipped
+        Scene scene = Load("""
+            <sensor type="perspective"><float name="fov" value="0.2"/>
+              <transform name="to_world"><lookat origin="0, 0.9, 1.5" target="0, 0, 0" up="0, 1, 0"/></transform>
+              <film type="hdrfilm"><integer name="width" value="1"/><integer name="height" value="1"/><rfilter type="box"/></film>
+            </sensor>
+            <shape type="rectangle"><transform name="to_world"><rotate x="1" angle="-90"/><scale value="10"/></transform>
+              <bsdf type="diffuse"><rgb name="reflectance" value="0.5"/></bsdf></shape>
+            <shape type="disk"><transform name="to_world"><scale value="0.5"/><rotate x="1" angle="90"/><translate y="1"/></transform>
+              <emitter type="area"><rgb name="radiance" value="1"/></emitter></shape>
+            """);
+        Accumulator image = FrameRenderer.Render(KernelRegistry.Create("method2", scene), scene.Camera, 1, 1, 40_000, seed: 2);
+        double mean = image.Average(0, 0).X, error = Math.Sqrt(image.VarianceOfMean(0, 0).X);
+        Assert.True(Math.Abs(mean - 0.1) <= 5 * error, $"floor under the disk light: {mean:F5}, expected 0.1 (standard error {error:F5})");
+    }
+
     [Fact]
     public void Valid_Mitsuba_spellings_are_read_as_Mitsuba_reads_them()
     {
@@ -344,7 +394,7 @@ public sealed class MitsubaLoaderTests : IDisposable
         Near(-Vector3.UnitZ, Assert.IsType<Rectangle>(scene.Objects[3].Shape).Normal);
         Assert.Equal(new Vector3(0.5f), scene.Objects[0].Material.albedo); // Mitsuba's default BSDF
         Fails("""<shape type="sphere"><transform name="to_world"><scale x="2"/></transform></shape>""", 2, "may only scale uniformly");
-        Fails("""<shape type="disk"/>""", 2, "<shape type=\"disk\"> is not supported");
+        Fails("""<shape type="cylinder"/>""", 2, "<shape type=\"cylinder\"> is not supported");
         Fails("""<shape type="rectangle"><transform name="to_world"><scale x="0"/></transform></shape>""", 2, "degenerate");
         Fails("""<shape type="sphere"><float name="radius" value="0"/></shape>""", 2, "radius 0 must be a non-zero number");
         // A negative radius mirrors the sphere, as in Mitsuba: inside out, unless flip_normals turns it back.
