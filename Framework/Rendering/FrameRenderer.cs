@@ -57,6 +57,7 @@ public static class FrameRenderer
     {
         // The first sample's stream key is the same for every pixel: one SplitMix64 per frame, not per pixel.
         ulong firstKey = Rng.SampleKey(seed, firstSample);
+        if (kernel.Scene.HideEmitters) kernel = new PastLights(kernel);
         long total = 0;
         Parallel.For(0, accumulator.Height, options, () => 0L, (y, _, raysOnThread) =>
         {
@@ -91,6 +92,18 @@ public static class FrameRenderer
     {
         var rng = new Rng(seed, sample, (uint)(y * width + x));
         Ray ray = camera.ForImage(width, height).Generate(x, y, ref rng);
-        return kernel.Sample(ray, ref rng);
+        return (kernel.Scene.HideEmitters ? new PastLights(kernel) : kernel).Sample(ray, ref rng);
+    }
+
+    /// <summary>
+    /// A kernel whose camera rays first pass the lights, for a scene that hides them from the camera
+    /// (<see cref="Scene.HideEmitters"/>); black where they then leave the scene. A wrapper, so that the render loop
+    /// of every other scene stays as it is.
+    /// </summary>
+    private sealed class PastLights(IKernel inner) : IKernel
+    {
+        public Scene Scene => inner.Scene;
+
+        public Vector3 Sample(Ray ray, ref Rng rng) => Scene.PastLights(ref ray) ? inner.Sample(ray, ref rng) : Vector3.Zero;
     }
 }

@@ -65,6 +65,32 @@ public sealed class Scene
     /// <summary>How many area lights the scene has (slide 22's <c>lightCount</c>).</summary>
     public int lightCount => lights.Length;
 
+    /// <summary>
+    /// Mitsuba's <c>hide_emitters</c>: the camera does not see the lights. Its rays pass through the lights in front
+    /// of them, and see black where they leave the scene; the lights and the environment still light everything
+    /// else. The frame renderer applies it (<see cref="PastLights"/>) before a kernel gets the camera's ray.
+    /// </summary>
+    public bool HideEmitters { get; set; }
+
+    /// <summary>
+    /// For <see cref="HideEmitters"/>: moves a camera ray past the lights it meets before anything else (as Mitsuba
+    /// skips them), and returns false when it then leaves the scene (the camera sees black there).
+    /// </summary>
+    public bool PastLights(ref Ray ray)
+    {
+        Prepare();
+        // A ray passes a handful of lights at most; a stack of thousands of coincident ones ends the walk.
+        for (int passed = 0; passed < 1000; passed++)
+        {
+            Ray probe = new(ray.O, ray.D, ray.t);
+            Intersect(ref probe);
+            if (!probe.Hit) return false;
+            if (!materials[probe.objIdx].isLight) return true;
+            ray = new Ray(probe.I + RTTools.EPSILON * ray.D, ray.D, ray.t - probe.t);
+        }
+        return true;
+    }
+
     /// <summary>True when an environment gives light to rays that leave the scene.</summary>
     public bool HasEnvironment => environment != Vector3.Zero;
 

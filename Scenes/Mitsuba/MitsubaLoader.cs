@@ -148,9 +148,8 @@ public static class MitsubaLoader
             int maxDepth = plugin.Integer("max_depth", -1, -1, int.MaxValue);
             // Mitsuba's path length: 1 sees only emitters, 2 adds direct light, -1 is unlimited. The direct integrator has no depth.
             if (plugin.Type != "direct") scene.MaxDepth = maxDepth;
-            // Hidden emitters change the picture (lights seen directly come out black), so they are refused, not warned about.
-            if (plugin.Boolean("hide_emitters", false))
-                throw context.Error(plugin.At("hide_emitters"), "hide_emitters is not supported: the kernels show the lights the camera sees");
+            // Mitsuba's hide_emitters: camera rays pass through the lights and see black where they leave the scene.
+            scene.HideEmitters = plugin.Boolean("hide_emitters", false);
             plugin.WarnUnused();
             return kernel!;
         }
