@@ -16,15 +16,30 @@ internal sealed class MitsubaContext(string file)
     private readonly Dictionary<string, XElement> ids = new(StringComparer.Ordinal);
 
     public string File { get; } = file;
-    public string Folder { get; } = Path.GetDirectoryName(Path.GetFullPath(file)) ?? ".";
     public List<string> Warnings { get; } = new();
 
     public static int Line(XObject at) => at is IXmlLineInfo info && info.HasLineInfo() ? info.LineNumber : 0;
 
     /// <summary>The error to throw for a problem at <paramref name="at"/>.</summary>
-    public SceneLoadException Error(XObject at, string problem) => new(File, Line(at), problem);
+    public SceneLoadException Error(XObject at, string problem) => new(FileOf(at), Line(at), problem);
 
-    public void Warn(XObject at, string message) => Warnings.Add($"{File}:{Line(at)}: warning: {message}");
+    public void Warn(XObject at, string message) => Warnings.Add($"{FileOf(at)}:{Line(at)}: warning: {message}");
+
+    /// <summary>Marks an element (and so all inside it) as read from <paramref name="file"/>: an <c>include</c>d file's.</summary>
+    public static void MarkSource(XElement element, string file) => element.AddAnnotation(new Source(file));
+
+    /// <summary>The file a node was read from: the scene file's, or an included file's (see <see cref="MarkSource"/>).</summary>
+    public string FileOf(XObject at)
+    {
+        for (XElement? e = at as XElement ?? at.Parent; e is not null; e = e.Parent)
+            if (e.Annotation<Source>() is { } source) return source.File;
+        return File;
+    }
+
+    /// <summary>The folder a node's file is in, which paths written in it are relative to.</summary>
+    public string FolderOf(XObject at) => Path.GetDirectoryName(Path.GetFullPath(FileOf(at))) ?? ".";
+
+    private sealed record Source(string File);
 
     /// <summary>Records <c>&lt;default name="..." value="..."/&gt;</c>: the value <c>$name</c> stands for.</summary>
     public void AddDefault(XElement element)

@@ -37,7 +37,10 @@ public static class MitsubaLoader
         ["direct"] = "method2",
     };
 
-    public static Scene Load(string path)
+    public static Scene Load(string path) => new Builder(path).Build(Read(path, path, 0));
+
+    /// <summary>Reads an XML file with line numbers, refusing DTDs and external entities; <paramref name="errorFile"/> is the file a read failure is reported against.</summary>
+    private static XDocument Read(string path, string errorFile, int errorLine)
     {
         XDocument document;
         try
@@ -57,10 +60,13 @@ public static class MitsubaLoader
         }
         catch (Exception e) when (e is IOException or UnauthorizedAccessException or ArgumentException or NotSupportedException)
         {
-            throw new SceneLoadException(path, 0, $"cannot read the scene file: {e.Message}");
+            throw new SceneLoadException(errorFile, errorLine, $"cannot read the scene file{(errorFile == path ? "" : $" \"{path}\"")}: {e.Message}");
         }
-        return new Builder(path).Build(document);
+        return document;
     }
+
+    /// <summary>How deep <c>include</c>s may nest: deeper is taken for a file that includes itself.</summary>
+    private const int MaxIncludeDepth = 16;
 
     /// <summary>Turns one document into a scene; it holds the per-file state.</summary>
     private sealed class Builder(string path)
@@ -75,6 +81,7 @@ public static class MitsubaLoader
             XElement root = document.Root ?? throw context.Error(document, "the file has no root element");
             if (root.Name.LocalName != "scene") throw context.Error(root, $"the root element is <{MitsubaContext.Shorten(root.Name.LocalName)}>, expected <scene>");
             CheckVersion(root);
+            ExpandIncludes(root, 0);
             foreach (XElement e in root.Elements("default")) context.AddDefault(e);
             foreach (XElement e in root.Descendants())
                 if (e.Attribute("id") is not null && MitsubaPlugin.ObjectTags.Contains(e.Name.LocalName) && e.Name.LocalName != "ref")
@@ -119,6 +126,45 @@ public static class MitsubaLoader
             if (!haveSensor) context.Warn(root, "no <sensor>: the default camera is used");
             scene.Warnings.AddRange(context.Warnings);
             return scene;
+        }
+
+        /// <summary>
+        /// Mitsuba's <c>&lt;include filename="..."/&gt;</c> directly in a scene: the included file's own
+        /// <c>&lt;scene&gt;</c> children take its place, in order (its path relative to the file that includes it).
+        /// Their errors name the included file and its lines.
+        /// </summary>
+        private void ExpandIncludes(XElement root, int depth)
+        {
+            foreach (XElement include in root.Elements("include").ToList())
+            {
+                if (depth >= MaxIncludeDepth) throw context.Error(include, $"includes nest deeper than {MaxIncludeDepth} files: does a file include itself?");
+                context.CheckAttributes(include, "filename");
+                string name = context.RequireAttribute(include, "filename");
+                string file;
+                try
+                {
+                    file = Path.GetFullPath(Path.Combine(context.FolderOf(include), name));
+                }
+                catch (Exception e) when (e is ArgumentException or NotSupportedException or PathTooLongException)
+                {
+                    throw context.Error(include, $"bad include file name \"{MitsubaContext.Shorten(name)}\": {e.Message}");
+                }
+                if (!File.Exists(file)) throw context.Error(include, $"included file \"{MitsubaContext.Shorten(name)}\" not found (looked for {file})");
+                XElement included = Read(file, context.FileOf(include), MitsubaContext.Line(include)).Root
+                    ?? throw context.Error(include, $"included file \"{MitsubaContext.Shorten(name)}\" has no root element");
+                MitsubaContext.MarkSource(included, file);
+                if (included.Name.LocalName != "scene")
+                    throw context.Error(included, $"the root element is <{MitsubaContext.Shorten(included.Name.LocalName)}>, expected <scene>");
+                ExpandIncludes(included, depth + 1);
+                foreach (XElement child in included.Elements().ToList())
+                {
+                    // Moved, not copied, so that each keeps its line; and marked, as it leaves the included root behind.
+                    child.Remove();
+                    MitsubaContext.MarkSource(child, file);
+                    include.AddBeforeSelf(child);
+                }
+                include.Remove();
+            }
         }
 
         private void CheckVersion(XElement root)
@@ -540,7 +586,7 @@ public static class MitsubaLoader
             string file;
             try
             {
-                file = Path.GetFullPath(Path.Combine(context.Folder, filename));
+                file = Path.GetFullPath(Path.Combine(context.FolderOf(plugin.Element), filename));
             }
             catch (Exception e) when (e is ArgumentException or NotSupportedException or PathTooLongException)
             {

@@ -17,12 +17,25 @@ public static class ObjLoader
     public const int MaxElements = 1 << 24;
 
     /// <summary>Loads <paramref name="path"/>; any problem is a <see cref="SceneLoadException"/> naming the file and line.</summary>
+    /// <summary>The longest OBJ file read (256 M characters, 512 MB as a string): about <see cref="MaxElements"/> short lines.</summary>
+    private const int MaxFileCharacters = 1 << 28;
+
     public static Mesh Load(string path, bool faceNormals, List<string>? warnings = null)
     {
         string text;
         try
         {
-            text = File.ReadAllText(path);
+            // Read in pieces up to a limit, so that a file that never ends (a device named as the OBJ) is an error, not a hang.
+            using var reader = new StreamReader(path);
+            var whole = new System.Text.StringBuilder();
+            var piece = new char[1 << 16];
+            for (int n; (n = reader.Read(piece, 0, piece.Length)) > 0;)
+            {
+                if (whole.Length + (long)n > MaxFileCharacters)
+                    throw new SceneLoadException(path, 0, $"the OBJ file is larger than {MaxFileCharacters / (1 << 20)} MB of text");
+                whole.Append(piece, 0, n);
+            }
+            text = whole.ToString();
         }
         catch (Exception e) when (e is IOException or UnauthorizedAccessException or ArgumentException or NotSupportedException)
         {

@@ -340,6 +340,40 @@ public sealed class MitsubaLoaderTests : IDisposable
     }
 
     [Fact]
+    public void An_include_puts_the_included_scene_s_children_in_its_place()
+    {
+        Directory.CreateDirectory(Path.Combine(folder.Path, "parts"));
+        folder.Write("parts/tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+        // An included file's paths are relative to it: its own include and its OBJ, both in parts/.
+        folder.Write("parts/shapes.xml", """
+            <scene version="3.0.0">
+              <bsdf type="diffuse" id="red"><rgb name="reflectance" value="0.8, 0.1, 0.1"/></bsdf>
+              <include filename="more.xml"/>
+            </scene>
+            """);
+        folder.Write("parts/more.xml", """
+            <scene version="3.0.0">
+              <shape type="obj"><string name="filename" value="tri.obj"/><ref id="red"/></shape>
+            </scene>
+            """);
+        Scene scene = Load("""
+            <shape type="sphere"/>
+            <include filename="parts/shapes.xml"/>
+            <shape type="sphere"><ref id="red"/></shape>
+            """);
+        Assert.Equal(3, scene.Objects.Count);
+        Assert.IsType<Mesh>(scene.Objects[1].Shape);
+        Assert.Same(scene.Objects[1].Material, scene.Objects[2].Material);
+        // An error inside an included file names that file and its line; a missing one names the include.
+        string bad = folder.Write("parts/bad.xml", "<scene version=\"3.0.0\">\n\n  <shape type=\"teapot\"/>\n</scene>\n");
+        var e = Assert.Throws<SceneLoadException>(() => Load("""<include filename="parts/bad.xml"/>"""));
+        Assert.Equal((bad, 3), (e.File, e.Line));
+        Fails("""<include filename="parts/none.xml"/>""", 2, "included file \"parts/none.xml\" not found");
+        folder.Write("loop.xml", "<scene version=\"3.0.0\"><include filename=\"loop.xml\"/></scene>");
+        Assert.Contains("include itself", Assert.Throws<SceneLoadException>(() => SceneLibrary.Load(Path.Combine(folder.Path, "loop.xml"))).Message);
+    }
+
+    [Fact]
     public void Valid_Mitsuba_spellings_are_read_as_Mitsuba_reads_them()
     {
         // Version 2 files load unchanged.
@@ -672,7 +706,7 @@ public sealed class MitsubaLoaderTests : IDisposable
         var e = Assert.Throws<SceneLoadException>(() => SceneLibrary.Load(file));
         Assert.Equal(3, e.Line);
         Assert.Contains("not well-formed XML", e.Message);
-        Fails("""<include filename="other.xml"/>""", 2, "<include> is not supported");
+        Fails("""<include filename="nowhere.xml"/>""", 2, "included file \"nowhere.xml\" not found");
         string old = folder.Write("old.xml", "<scene version=\"0.6.0\"/>");
         Assert.Contains("version \"0.6.0\"", Assert.Throws<SceneLoadException>(() => SceneLibrary.Load(old)).Message);
         string notScene = folder.Write("other.xml", "<html/>");

@@ -41,6 +41,15 @@ public sealed class ObjLoaderTests
     }
 
     [Fact]
+    public void A_file_that_never_ends_is_an_error_not_a_hang()
+    {
+        // A device named as the OBJ (here the endless /dev/zero, where the system has one): read up to a limit, then refused.
+        if (!File.Exists("/dev/zero")) return;
+        var e = Assert.Throws<SceneLoadException>(() => ObjLoader.Load("/dev/zero", faceNormals: false));
+        Assert.Contains("larger than", e.Message);
+    }
+
+    [Fact]
     public void Polygons_are_split_into_triangle_fans()
     {
         Mesh quad = Parse(Square + "f 1 2 3 4\n", faceNormals: true);
