@@ -17,6 +17,8 @@ public class IterativePathTracer(Scene scene) : Kernel(scene)
         // What the path has brought back so far: only a light that also reflects (a scene file's light with a
         // bsdf) adds to it before the path ends.
         Vector3 radiance = BLACK;
+        // A depth limit of 0 allows no path at all, and the image is black, as in Mitsuba.
+        if (Scene.MaxDepth == 0) return radiance;
         for (int depth = 0; depth < PathTracer.MaxDepth; depth++)
         {
             Scene.Intersect(ref ray);

@@ -21,7 +21,8 @@ public class PathTracer(Scene scene) : Kernel(scene)
     /// <summary>A safety limit far beyond any path the Russian roulette lets live in a normal scene.</summary>
     public const int MaxDepth = 128;
 
-    public override Vector3 Sample(Ray ray, ref Rng rng) => Sample(ref ray, ref rng, 0);
+    /// <remarks>A scene's <see cref="Scene.MaxDepth"/> of 0 allows no path at all, and the image is black, as in Mitsuba.</remarks>
+    public override Vector3 Sample(Ray ray, ref Rng rng) => Scene.MaxDepth == 0 ? BLACK : Sample(ref ray, ref rng, 0);
 
     /// <summary>True when a path that has bounced <paramref name="depth"/> times may bounce once more under <see cref="Scene.MaxDepth"/>.</summary>
     /// <remarks>A path with d bounces has d + 1 segments; its next light is found at d + 2.</remarks>

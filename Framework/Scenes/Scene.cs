@@ -41,7 +41,8 @@ public sealed class Scene
     public string? DefaultKernel { get; set; }
     /// <summary>
     /// The longest path the path tracers follow, counted as Mitsuba's <c>max_depth</c> counts it: 1 shows only
-    /// what emits light, 2 adds direct light, 3 one bounce of indirect light; -1 (the default) is no limit.
+    /// what emits light, 2 adds direct light, 3 one bounce of indirect light; 0 allows no path (a black image);
+    /// -1 (the default) is no limit.
     /// A limit makes the image darker than the full solution (biased), as it does in Mitsuba.
     /// </summary>
     public int MaxDepth { get; set; } = -1;

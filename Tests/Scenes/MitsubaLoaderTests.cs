@@ -53,6 +53,13 @@ public sealed class MitsubaLoaderTests : IDisposable
         Assert.Equal(5, limited.MaxDepth);
         Assert.DoesNotContain(limited.Warnings, w => w.Contains("max_depth"));
         // volpath without media (this loader takes none) is the path tracer, depth limit and all.
+        // max_depth 0 allows no path: black even where a light fills the view, in both path tracers (as in Mitsuba).
+        Scene none = Load("""
+            <integrator type="path"><integer name="max_depth" value="0"/></integrator>
+            <shape type="rectangle"><transform name="to_world"><scale value="50"/></transform><emitter type="area"/></shape>
+            """);
+        foreach (string kernel in new[] { "pathtracer", "pathtracer.iterative" })
+            Assert.Equal(Vector3.Zero, FrameRenderer.Render(KernelRegistry.Create(kernel, none), none.Camera, 4, 4, 2).Average(2, 2));
         Scene volpath = Load("""<integrator type="volpath"><integer name="max_depth" value="7"/></integrator>""");
         Assert.Equal(("pathtracer", 7), (volpath.DefaultKernel, volpath.MaxDepth));
         Assert.DoesNotContain(Load("""<integrator type="path"><boolean name="hide_emitters" value="false"/></integrator>""").Warnings, w => w.Contains("hide_emitters"));
