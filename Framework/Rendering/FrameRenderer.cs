@@ -97,7 +97,7 @@ public static class FrameRenderer
 
     /// <summary>
     /// A kernel whose camera rays first pass the lights, for a scene that hides them from the camera
-    /// (<see cref="Scene.HideEmitters"/>); black where they then leave the scene. A wrapper, so that the render loop
+    /// (<see cref="Scene.HideEmitters"/>), and see black where <see cref="Scene.PastLights"/> says so. A wrapper, so that the render loop
     /// of every other scene stays as it is.
     /// </summary>
     private sealed class PastLights(IKernel inner) : IKernel

@@ -68,28 +68,35 @@ public sealed class Scene
 
     /// <summary>
     /// Mitsuba's <c>hide_emitters</c>: the camera does not see the lights. Its rays pass through the lights in front
-    /// of them, and see black where they leave the scene; the lights and the environment still light everything
-    /// else. The frame renderer applies it (<see cref="PastLights"/>) before a kernel gets the camera's ray.
+    /// of them; the lights still light everything else. The frame renderer applies it (<see cref="PastLights"/>)
+    /// before a kernel gets the camera's ray.
     /// </summary>
     public bool HideEmitters { get; set; }
 
     /// <summary>
+    /// With <see cref="HideEmitters"/>, whether the camera's rays that leave the scene see black rather than the
+    /// environment. Mitsuba's integrators differ here: <c>direct</c> and <c>volpath</c> hide the environment too,
+    /// <c>path</c> shows it (it leaves such pixels out of the alpha channel only).
+    /// </summary>
+    public bool HideEnvironment { get; set; }
+
+    /// <summary>
     /// For <see cref="HideEmitters"/>: moves a camera ray past the lights it meets before anything else (as Mitsuba
-    /// skips them), and returns false when it then leaves the scene (the camera sees black there).
+    /// skips them), and returns false when the camera sees black along it: when it then leaves the scene and
+    /// <see cref="HideEnvironment"/> is set, or passes more lights than any real scene stacks up.
     /// </summary>
     public bool PastLights(ref Ray ray)
     {
         Prepare();
-        // A ray passes a handful of lights at most; a stack of thousands of coincident ones ends the walk.
         for (int passed = 0; passed < 1000; passed++)
         {
             Ray probe = new(ray.O, ray.D, ray.t);
             Intersect(ref probe);
-            if (!probe.Hit) return false;
+            if (!probe.Hit) return !HideEnvironment;
             if (!materials[probe.objIdx].isLight) return true;
-            ray = new Ray(probe.I + RTTools.EPSILON * ray.D, ray.D, ray.t - probe.t);
+            ray = new Ray(probe.I + RTTools.EPSILON * ray.D, ray.D, ray.t - probe.t - RTTools.EPSILON);
         }
-        return true;
+        return false;
     }
 
     /// <summary>True when an environment gives light to rays that leave the scene.</summary>

@@ -36,6 +36,10 @@ internal sealed class MitsubaContext(string file)
         return File;
     }
 
+    /// <summary>"line N", and the file too when it is another than <paramref name="from"/>'s (an included one).</summary>
+    private string Where(XObject at, XObject from) =>
+        FileOf(at) == FileOf(from) ? $"line {Line(at)}" : $"line {Line(at)} of {FileOf(at)}";
+
     /// <summary>The folder a node's file is in, which paths written in it are relative to.</summary>
     public string FolderOf(XObject at) => Path.GetDirectoryName(Path.GetFullPath(FileOf(at))) ?? ".";
 
@@ -56,7 +60,7 @@ internal sealed class MitsubaContext(string file)
         string id = Attribute(element, "id")!;
         if (id.Length == 0) throw Error(element, "an empty 'id'");
         if (ids.TryGetValue(id, out XElement? first))
-            throw Error(element, $"id '{id}' is already used by the <{first.Name.LocalName}> on line {Line(first)}");
+            throw Error(element, $"id '{id}' is already used by the <{first.Name.LocalName}> on {Where(first, element)}");
         ids[id] = element;
     }
 
@@ -66,7 +70,7 @@ internal sealed class MitsubaContext(string file)
         string id = Attribute(reference, "id") ?? throw Error(reference, "<ref> needs an 'id' attribute");
         if (!ids.TryGetValue(id, out XElement? target)) throw Error(reference, $"<ref id=\"{id}\"> names nothing: no object has that id");
         if (expectedTag is not null && target.Name.LocalName != expectedTag)
-            throw Error(reference, $"<ref id=\"{id}\"> names the <{target.Name.LocalName}> on line {Line(target)}, but a <{expectedTag}> is expected here");
+            throw Error(reference, $"<ref id=\"{id}\"> names the <{target.Name.LocalName}> on {Where(target, reference)}, but a <{expectedTag}> is expected here");
         return target;
     }
 

@@ -45,6 +45,9 @@ public static class MitsubaLoader
         XDocument document;
         try
         {
+            // A device or a pipe is refused before it is opened (a pipe's opening waits for a writer).
+            if (SceneFiles.LooksEmpty(path))
+                throw new SceneLoadException(errorFile, errorLine, $"the scene file{(errorFile == path ? "" : $" \"{path}\"")} is empty, or not a regular file (a device or a pipe?)");
             var settings = new XmlReaderSettings
             {
                 DtdProcessing = DtdProcessing.Prohibit,
@@ -154,7 +157,8 @@ public static class MitsubaLoader
                     ?? throw context.Error(include, $"included file \"{MitsubaContext.Shorten(name)}\" has no root element");
                 MitsubaContext.MarkSource(included, file);
                 if (included.Name.LocalName != "scene")
-                    throw context.Error(included, $"the root element is <{MitsubaContext.Shorten(included.Name.LocalName)}>, expected <scene>");
+                    throw context.Error(included, $"the root element is <{MitsubaContext.Shorten(included.Name.LocalName)}>, expected <scene> (this loader includes whole scenes only)");
+                CheckVersion(included);
                 ExpandIncludes(included, depth + 1);
                 foreach (XElement child in included.Elements().ToList())
                 {
@@ -194,8 +198,10 @@ public static class MitsubaLoader
             int maxDepth = plugin.Integer("max_depth", -1, -1, int.MaxValue);
             // Mitsuba's path length: 1 sees only emitters, 2 adds direct light, -1 is unlimited. The direct integrator has no depth.
             if (plugin.Type != "direct") scene.MaxDepth = maxDepth;
-            // Mitsuba's hide_emitters: camera rays pass through the lights and see black where they leave the scene.
+            // Mitsuba's hide_emitters: camera rays pass through the lights; where they leave the scene, direct and volpath
+            // show black, path the environment (it clears only the alpha channel there).
             scene.HideEmitters = plugin.Boolean("hide_emitters", false);
+            scene.HideEnvironment = scene.HideEmitters && plugin.Type != "path";
             plugin.WarnUnused();
             return kernel!;
         }
@@ -557,9 +563,10 @@ public static class MitsubaLoader
         private Shape Disk(MitsubaPlugin plugin)
         {
             Matrix4x4 toWorld = plugin.Transform("to_world");
-            float determinant = toWorld.GetDeterminant();
-            if (!(MathF.Abs(determinant) > 0) || !float.IsFinite(determinant))
-                throw context.Error(plugin.Element, "a disk's to_world must be invertible (it flattens the disk)");
+            // Only the disk's own plane matters (a flattened z, as a rectangle allows, leaves the disk a disk).
+            float spread = Vector3.Cross(Vector3.TransformNormal(Vector3.UnitX, toWorld), Vector3.TransformNormal(Vector3.UnitY, toWorld)).Length();
+            if (!(spread > 0) || !float.IsFinite(spread))
+                throw context.Error(plugin.Element, "a disk's to_world flattens it to a line or a point (degenerate disk)");
             double step = 2 * Math.PI / DiskSegments;
             double ring = Math.Sqrt(Math.PI / (DiskSegments / 2.0 * Math.Sin(step)));
             var positions = new Vector3[DiskSegments + 1];
@@ -586,7 +593,10 @@ public static class MitsubaLoader
             string file;
             try
             {
+                // Beside the file that names it; for an included file, failing that, beside the scene (where Mitsuba looks).
                 file = Path.GetFullPath(Path.Combine(context.FolderOf(plugin.Element), filename));
+                string besideScene = Path.GetFullPath(Path.Combine(context.FolderOf(plugin.Element.Document!.Root!), filename));
+                if (!File.Exists(file) && File.Exists(besideScene)) file = besideScene;
             }
             catch (Exception e) when (e is ArgumentException or NotSupportedException or PathTooLongException)
             {

@@ -16,16 +16,18 @@ public static class ObjLoader
     /// <summary>The most vertices or triangles a file may hold, so a corrupt file cannot exhaust memory.</summary>
     public const int MaxElements = 1 << 24;
 
-    /// <summary>Loads <paramref name="path"/>; any problem is a <see cref="SceneLoadException"/> naming the file and line.</summary>
     /// <summary>The longest OBJ file read (256 M characters, 512 MB as a string): about <see cref="MaxElements"/> short lines.</summary>
     private const int MaxFileCharacters = 1 << 28;
 
+    /// <summary>Loads <paramref name="path"/>; any problem is a <see cref="SceneLoadException"/> naming the file and line.</summary>
     public static Mesh Load(string path, bool faceNormals, List<string>? warnings = null)
     {
         string text;
         try
         {
-            // Read in pieces up to a limit, so that a file that never ends (a device named as the OBJ) is an error, not a hang.
+            // A device or a pipe named as the OBJ is an error, not a hang: nothing of length 0 is opened (a pipe's
+            // opening waits for a writer), and the rest is read in pieces up to a limit.
+            if (SceneFiles.LooksEmpty(path)) throw new SceneLoadException(path, 0, "the OBJ file is empty, or not a regular file (a device or a pipe?)");
             using var reader = new StreamReader(path);
             var whole = new System.Text.StringBuilder();
             var piece = new char[1 << 16];

@@ -287,10 +287,11 @@ public sealed class MitsubaLoaderTests : IDisposable
     }
 
     /// <summary>
-    /// hide_emitters, as in Mitsuba: camera rays pass through the lights and see black where they leave the scene,
-    /// while the lights and the sky still light the rest. A white-furnace sphere of albedo 0.5 under a sky of 1 keeps
-    /// its 0.5 (the mean over its pixels within 5 standard errors) on a background of exactly 0, where it was 1; a
-    /// light filling the view behind which there is nothing comes out exactly 0, where it was its radiance.
+    /// hide_emitters, as in Mitsuba: camera rays pass through the lights, while the lights and the sky still light the
+    /// rest; where they leave the scene, <c>direct</c> shows black and <c>path</c> the sky (Mitsuba's path integrator
+    /// clears only the alpha channel there). A white-furnace sphere of albedo 0.5 under a sky of 1 keeps its 0.5 (the
+    /// mean over its pixels within 5 standard errors) on a background of exactly 0 or 1; a light filling the view
+    /// behind which there is nothing comes out exactly 0 or the sky, where it was its own radiance.
     /// </summary>
     [Theory]
     [InlineData("path", "pathtracer")]
@@ -310,6 +311,7 @@ public sealed class MitsubaLoaderTests : IDisposable
             <shape type="sphere"><float name="radius" value="0.8"/><bsdf type="diffuse"><rgb name="reflectance" value="0.5"/></bsdf></shape>
             """;
         const string Wall = """
+            <emitter type="constant"><rgb name="radiance" value="0.25"/></emitter>
             <shape type="rectangle"><transform name="to_world"><scale value="20"/></transform>
               <emitter type="area"><rgb name="radiance" value="3"/></emitter></shape>
             """;
@@ -331,7 +333,7 @@ public sealed class MitsubaLoaderTests : IDisposable
                     hidden.Intersect(ref r);
                     if (r.Hit) corners++;
                 }
-                if (corners == 0) Assert.Equal(Vector3.Zero, image.Average(x, y));
+                if (corners == 0) Assert.Equal(integrator == "path" ? Vector3.One : Vector3.Zero, image.Average(x, y));
                 if (corners < 4) continue;
                 sum += image.Average(x, y).X;
                 variance += image.VarianceOfMean(x, y).X;
@@ -341,8 +343,8 @@ public sealed class MitsubaLoaderTests : IDisposable
         double mean = sum / sphere, error = Math.Sqrt(variance) / sphere;
         Assert.True(Math.Abs(mean - 0.5) <= 5 * error, $"{kernel}: the sphere is {mean:F4}, expected 0.5 (standard error {error:F4})");
         Assert.Equal(Vector3.One, Render(Scene(false, Furnace), 4).Average(0, 0));
-        // A light filling the view, nothing behind it: the camera sees through it, into black.
-        Assert.Equal(Vector3.Zero, Render(Scene(true, Wall), 4).Average(8, 8));
+        // A light filling the view, nothing behind it: the camera sees through it, into black or the sky.
+        Assert.Equal(integrator == "path" ? new Vector3(0.25f) : Vector3.Zero, Render(Scene(true, Wall), 4).Average(8, 8));
         Assert.Equal(new Vector3(3), Render(Scene(false, Wall), 4).Average(8, 8));
     }
 
@@ -375,6 +377,17 @@ public sealed class MitsubaLoaderTests : IDisposable
         string bad = folder.Write("parts/bad.xml", "<scene version=\"3.0.0\">\n\n  <shape type=\"teapot\"/>\n</scene>\n");
         var e = Assert.Throws<SceneLoadException>(() => Load("""<include filename="parts/bad.xml"/>"""));
         Assert.Equal((bad, 3), (e.File, e.Line));
+        // An OBJ an included file names is looked for beside it, then beside the scene (where Mitsuba looks).
+        folder.Write("beside.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+        folder.Write("parts/uses.xml", """<scene version="3.0.0"><shape type="obj"><string name="filename" value="beside.obj"/></shape></scene>""");
+        Assert.IsType<Mesh>(Only(Load("""<include filename="parts/uses.xml"/>""")).Shape);
+        // An included file's version is checked as the scene's is; an id used in two files names both.
+        folder.Write("parts/old.xml", """<scene version="0.5.0"/>""");
+        Assert.Contains("version \"0.5.0\"", Assert.Throws<SceneLoadException>(() => Load("""<include filename="parts/old.xml"/>""")).Message);
+        string twice = folder.Write("parts/twice.xml", """<scene version="3.0.0"><bsdf type="diffuse" id="red"/></scene>""");
+        var clash = Assert.Throws<SceneLoadException>(() => Load("""<include filename="parts/shapes.xml"/><include filename="parts/twice.xml"/>"""));
+        Assert.Contains("of " + Path.Combine(folder.Path, "parts", "shapes.xml"), clash.Message);
+        Assert.Equal(twice, clash.File);
         Fails("""<include filename="parts/none.xml"/>""", 2, "included file \"parts/none.xml\" not found");
         folder.Write("loop.xml", "<scene version=\"3.0.0\"><include filename=\"loop.xml\"/></scene>");
         Assert.Contains("include itself", Assert.Throws<SceneLoadException>(() => SceneLibrary.Load(Path.Combine(folder.Path, "loop.xml"))).Message);

@@ -46,7 +46,22 @@ public sealed class ObjLoaderTests
         // A device named as the OBJ (here the endless /dev/zero, where the system has one): read up to a limit, then refused.
         if (!File.Exists("/dev/zero")) return;
         var e = Assert.Throws<SceneLoadException>(() => ObjLoader.Load("/dev/zero", faceNormals: false));
-        Assert.Contains("larger than", e.Message);
+        Assert.Contains("not a regular file", e.Message);
+        // A named pipe with no writer, whose opening would wait for ever (where the system can make one).
+        string dir = Directory.CreateTempSubdirectory("pathtracer-fifo").FullName;
+        string mesh = Path.Combine(dir, "mesh.obj"), scene = Path.Combine(dir, "scene.xml");
+        try
+        {
+            using var mkfifo = System.Diagnostics.Process.Start("mkfifo", [mesh, scene]);
+            mkfifo.WaitForExit();
+            if (mkfifo.ExitCode != 0) return;
+            Assert.Contains("not a regular file", Assert.Throws<SceneLoadException>(() => ObjLoader.Load(mesh, faceNormals: false)).Message);
+            Assert.Contains("not a regular file", Assert.Throws<SceneLoadException>(() => SceneLibrary.Load(scene)).Message);
+        }
+        finally
+        {
+            Directory.Delete(dir, recursive: true);
+        }
     }
 
     [Fact]
