@@ -73,7 +73,8 @@ internal static class MitsubaTransform
     /// <summary>
     /// Mitsuba's <c>lookat</c>: the local +z axis points from <c>origin</c> to <c>target</c>, +y is <c>up</c>
     /// made perpendicular, and +x is Cross(up, forward), the camera's left. Without <c>up</c> (or with a zero
-    /// one) Mitsuba takes the first axis of its own basis around the viewing direction (<see cref="UpFor"/>).
+    /// one) Mitsuba takes the first axis of its own basis around the viewing direction: its coordinate_system, the
+    /// same construction (Duff et al. 2017, -0 counted as negative) as <see cref="RTTools.Basis"/>.
     /// </summary>
     private static Matrix4x4 LookAt(MitsubaContext context, XElement step)
     {
@@ -84,7 +85,7 @@ internal static class MitsubaTransform
         if (!(forward.Length() > 0) || !float.IsFinite(forward.Length())) throw context.Error(step, "<lookat> origin and target must be distinct");
         forward = Vector3.Normalize(forward);
         Vector3 up = step.Attribute("up") is null ? Vector3.Zero : context.Triple(step, "up", context.RequireAttribute(step, "up"));
-        if (up == Vector3.Zero) up = UpFor(forward);
+        if (up == Vector3.Zero) RTTools.Basis(forward, out up, out _);
         Vector3 left = Vector3.Cross(up, forward);
         if (!(left.Length() > 1e-6f * up.Length()) || !float.IsFinite(left.Length()))
             throw context.Error(step, "<lookat> up must not be zero or parallel to the viewing direction");
@@ -95,18 +96,6 @@ internal static class MitsubaTransform
             trueUp.X, trueUp.Y, trueUp.Z, 0,
             forward.X, forward.Y, forward.Z, 0,
             origin.X, origin.Y, origin.Z, 1);
-    }
-
-    /// <summary>
-    /// The first vector of the orthonormal basis Mitsuba builds around a unit vector (its coordinate_system,
-    /// after Duff et al., "Building an orthonormal basis, revisited", 2017): the up a lookat without one gets.
-    /// </summary>
-    private static Vector3 UpFor(Vector3 n)
-    {
-        float sign = MathF.CopySign(1, n.Z); // -0 counts as negative, as in Mitsuba
-        float a = -1 / (sign + n.Z);
-        float b = n.X * n.Y * a;
-        return new Vector3(n.X * n.X * a * sign + 1, b * sign, -n.X * sign);
     }
 
     /// <summary>
