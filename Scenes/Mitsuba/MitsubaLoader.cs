@@ -143,16 +143,7 @@ public static class MitsubaLoader
                 if (depth >= MaxIncludeDepth) throw context.Error(include, $"includes nest deeper than {MaxIncludeDepth} files: does a file include itself?");
                 context.CheckAttributes(include, "filename");
                 string name = context.RequireAttribute(include, "filename");
-                string file;
-                try
-                {
-                    file = Path.GetFullPath(Path.Combine(context.FolderOf(include), name));
-                }
-                catch (Exception e) when (e is ArgumentException or NotSupportedException or PathTooLongException)
-                {
-                    throw context.Error(include, $"bad include file name \"{MitsubaContext.Shorten(name)}\": {e.Message}");
-                }
-                if (!File.Exists(file)) throw context.Error(include, $"included file \"{MitsubaContext.Shorten(name)}\" not found (looked for {file})");
+                string file = FindFile(include, name, "included");
                 XElement included = Read(file, context.FileOf(include), MitsubaContext.Line(include)).Root
                     ?? throw context.Error(include, $"included file \"{MitsubaContext.Shorten(name)}\" has no root element");
                 MitsubaContext.MarkSource(included, file);
@@ -169,6 +160,31 @@ public static class MitsubaLoader
                 }
                 include.Remove();
             }
+        }
+
+        /// <summary>
+        /// The full path of the file <paramref name="at"/> names, relative to the file <paramref name="at"/> is in (with
+        /// <paramref name="orBesideScene"/>, failing that, to the scene file); one error naming the line when the name
+        /// is bad or no such file exists.
+        /// </summary>
+        private string FindFile(XElement at, string name, string what, bool orBesideScene = false)
+        {
+            string file;
+            try
+            {
+                file = Path.GetFullPath(Path.Combine(context.FolderOf(at), name));
+                if (orBesideScene && !File.Exists(file))
+                {
+                    string besideScene = Path.GetFullPath(Path.Combine(context.FolderOf(at.Document!.Root!), name));
+                    if (File.Exists(besideScene)) file = besideScene;
+                }
+            }
+            catch (Exception e) when (e is ArgumentException or NotSupportedException or PathTooLongException)
+            {
+                throw context.Error(at, $"bad {what} file name \"{MitsubaContext.Shorten(name)}\": {e.Message}");
+            }
+            if (!File.Exists(file)) throw context.Error(at, $"{what} file \"{MitsubaContext.Shorten(name)}\" not found (looked for {file})");
+            return file;
         }
 
         private void CheckVersion(XElement root)
@@ -299,23 +315,27 @@ public static class MitsubaLoader
                         "box" => PixelFilter.Box,
                         "gaussian" => PixelFilter.Gaussian(rfilter.Float("stddev", 0.5f), border),
                         "tent" => PixelFilter.Tent(rfilter.Float("radius", 1f), border),
-                        _ => null!,
+                        _ => NearestFilter(filter, rfilter.Type, border),
                     };
                 }
                 catch (ArgumentException e)
                 {
                     throw context.Error(filter, $"bad rfilter: {e.Message}");
                 }
-                if (pixelFilter is null)
-                {
-                    // Mitchell, Catmull-Rom and Lanczos have negative lobes, which cannot be sampled as a density.
-                    context.Warn(filter, $"rfilter \"{MitsubaContext.Shorten(rfilter.Type)}\" is not supported; pixels are filtered by a Gaussian (stddev 0.5), the nearest supported");
-                    pixelFilter = PixelFilter.Gaussian(sampleBorder: border);
-                }
                 rfilter.WarnUnused();
             }
             plugin.WarnUnused();
             return pixelFilter;
+        }
+
+        /// <summary>
+        /// For a filter with negative lobes (Mitchell, Catmull-Rom, Lanczos), which cannot be sampled as a density:
+        /// a warning, and the nearest that can, a Gaussian of standard deviation 0.5.
+        /// </summary>
+        private PixelFilter NearestFilter(XElement filter, string type, bool sampleBorder)
+        {
+            context.Warn(filter, $"rfilter \"{MitsubaContext.Shorten(type)}\" is not supported; pixels are filtered by a Gaussian (stddev 0.5), the nearest supported");
+            return PixelFilter.Gaussian(sampleBorder: sampleBorder);
         }
 
         private void Sampler(XElement element, Scene scene)
@@ -590,19 +610,8 @@ public static class MitsubaLoader
             // Normals move by the inverse transpose, which a flattening transform does not have.
             if (!(MathF.Abs(determinant) > 0) || !float.IsFinite(determinant))
                 throw context.Error(plugin.Element, "an obj's to_world must be invertible (it flattens the mesh)");
-            string file;
-            try
-            {
-                // Beside the file that names it; for an included file, failing that, beside the scene (where Mitsuba looks).
-                file = Path.GetFullPath(Path.Combine(context.FolderOf(plugin.Element), filename));
-                string besideScene = Path.GetFullPath(Path.Combine(context.FolderOf(plugin.Element.Document!.Root!), filename));
-                if (!File.Exists(file) && File.Exists(besideScene)) file = besideScene;
-            }
-            catch (Exception e) when (e is ArgumentException or NotSupportedException or PathTooLongException)
-            {
-                throw context.Error(plugin.Element, $"bad OBJ file name \"{MitsubaContext.Shorten(filename)}\": {e.Message}");
-            }
-            if (!File.Exists(file)) throw context.Error(plugin.Element, $"OBJ file \"{MitsubaContext.Shorten(filename)}\" not found (looked for {file})");
+            // For an included file, failing its own folder, beside the scene (where Mitsuba looks).
+            string file = FindFile(plugin.Element, filename, "OBJ", orBesideScene: true);
             if (!meshes.TryGetValue((file, faceNormals), out Mesh? mesh))
             {
                 mesh = ObjLoader.Load(file, faceNormals, context.Warnings);
