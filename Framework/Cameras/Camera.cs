@@ -98,16 +98,15 @@ public sealed class Camera
 public readonly struct CameraView
 {
     private readonly Vector3 position, pixelRight, pixelDown, topLeft;
-    private readonly PixelFilter filter;
-    private readonly bool box;
+    /// <summary>The camera's filter, or null for the box (the commonest case, then a single test per sample).</summary>
+    private readonly PixelFilter? filter;
     public readonly int Width, Height;
     public readonly Vector3 Forward;
 
     internal CameraView(Vector3 position, Vector3 forward, Vector3 pixelRight, Vector3 pixelDown, Vector3 topLeft, int width, int height,
         PixelFilter filter)
     {
-        this.filter = filter;
-        box = filter.IsBox;
+        this.filter = filter.IsBox ? null : filter;
         this.position = position;
         Forward = forward;
         this.pixelRight = pixelRight;
@@ -132,8 +131,8 @@ public readonly struct CameraView
     public Ray Generate(int px, int py, ref Rng rng)
     {
         float jx = rng.RandomFloat(), jy = rng.RandomFloat();
-        // A default CameraView (no camera made it) has no filter: the box, as for any camera not told otherwise.
-        if (box || filter is null) return Generate(px + jx, py + jy);
+        // No filter is the box (also for a default CameraView, which no camera made).
+        if (filter is null) return Generate(px + jx, py + jy);
         return Generate(filter.Position(px, Width, jx), filter.Position(py, Height, jy));
     }
 }
