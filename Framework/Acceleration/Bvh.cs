@@ -18,7 +18,7 @@ internal struct BvhNode
 /// <summary>
 /// A bounding volume hierarchy over primitives, built top-down with the surface area heuristic
 /// evaluated over binned centroids, pricing a leaf by the eight-lane packets it fills. The binary tree
-/// built here is then collapsed into an 8-wide tree for traversal (BvhTraversal.cs).
+/// built here is then collapsed into a tree of 8 or 16 children per node for traversal (BvhTraversal.cs).
 /// </summary>
 internal sealed unsafe partial class Bvh
 {
@@ -42,8 +42,13 @@ internal sealed unsafe partial class Bvh
     // A centroid is (min + max) / 2, computed where it is needed, the same way everywhere.
     private Vector128<float>[] boxMin, boxMax;
 
-    public Bvh(ReadOnlySpan<Primitive> primitives)
+    /// <param name="primitives">What the tree holds.</param>
+    /// <param name="nodeWidth">Children per wide node, 8 or 16; 0 for the width that traverses these fastest here (<see cref="DefaultNodeWidth"/>).</param>
+    public Bvh(ReadOnlySpan<Primitive> primitives, int nodeWidth = 0)
     {
+        if (nodeWidth == 0) nodeWidth = DefaultNodeWidth(primitives.Length);
+        if (nodeWidth != WideNode8.Width && nodeWidth != WideNode16.Width) throw new ArgumentOutOfRangeException(nameof(nodeWidth), nodeWidth, "a wide node has 8 or 16 children");
+        NodeWidth = nodeWidth;
         int n = primitives.Length;
         Order = new int[n];
         boxMin = GC.AllocateUninitializedArray<Vector128<float>>(n);

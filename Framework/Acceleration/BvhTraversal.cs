@@ -6,26 +6,99 @@ using System.Runtime.Intrinsics;
 namespace PathTracing.Acceleration;
 
 /// <summary>
-/// A node of the 8-wide BVH the binary one is collapsed into: the boxes of up to eight children side by
-/// side, one Vector256 lane per child, so one slab test covers all eight, and the children themselves.
-/// 256 bytes, stored 128-byte aligned: four cache lines, fetched in two aligned pairs.
+/// A node of the wide BVH the binary one is collapsed into, <c>W</c> children wide (<see cref="WideNode8"/>,
+/// <see cref="WideNode16"/>), as raw memory of 32 W bytes: six planes of W floats (the children's MinX, MinY,
+/// MinZ, MaxX, MaxY, MaxZ, one lane per child, so one slab test covers all W boxes), W children, then two
+/// masks. A child is a wide node's index (&gt;= 0), or the bitwise complement of the first
+/// <see cref="PrimitivePacket"/> of a leaf (&lt; 0). An unused lane's box is +infinity on every side, which
+/// no ray enters, so its child is never read. The leaf mask has a bit per lane whose child is a leaf, so a ray
+/// tests the leaves it enters at once and stacks only inner nodes; the child mask a bit per lane that holds a
+/// child, so a ray with a NaN in it enters no unused lane, whatever its boxes say.
 /// </summary>
-[StructLayout(LayoutKind.Sequential, Size = 256)]
-internal struct WideNode
+internal unsafe interface IWideNode
 {
-    public const int Width = 8;
+    /// <summary>Children per node: 8 (one Vector256 slab test) or 16 (one Vector512 test).</summary>
+    static abstract int Width { get; }
 
-    public Vector256<float> MinX, MinY, MinZ, MaxX, MaxY, MaxZ;
     /// <summary>
-    /// Lane by lane: a wide node's index (&gt;= 0), or the bitwise complement of the first
-    /// <see cref="PrimitivePacket"/> of a leaf (&lt; 0). An unused lane's box is +infinity on every side,
-    /// which no ray enters, so its child is never read.
+    /// The slab test of a ray against a node's boxes: a bit per lane whose box the ray enters before
+    /// <paramref name="tMax"/>, with the entry distances stored at <paramref name="near"/>.
     /// </summary>
-    public Vector256<int> Children;
-    /// <summary>A bit per lane whose child is a leaf, so a ray tests the leaves it enters here at once and stacks only inner nodes.</summary>
-    public uint LeafMask;
-    /// <summary>A bit per lane that holds a child: a ray with a NaN in it enters no unused lane, whatever its boxes say.</summary>
-    public uint ChildMask;
+    /// <remarks>
+    /// MinNative/MaxNative are the processor's min and max; IEEE min and max add NaN and signed-zero
+    /// handling. A NaN (0 * infinity) arises only for a ray that does not move along an axis and lies
+    /// exactly on a face of a node's widened box (see <see cref="Bvh.AddWide"/>): such a ray is outside the
+    /// true box and cannot hit what is in it, so whether it enters does not matter. (p - O) / D is a
+    /// subtraction and then a product: a ray that lies in a box's face gets exactly 0 there, and enters the
+    /// box. (A fused p * (1 / D) - O / D rounds O / D first and can miss it.) The exit distance is made
+    /// larger by 1 + 2 gamma(3) (Ize, "Robust BVH ray traversal", 2013): (p - O) / D is rounded, and a box of
+    /// no thickness (a wall, a floor mesh) otherwise lets rays aimed at its edges slip between the rounded
+    /// entry and exit of one slab and miss hits a loop over its triangles finds.
+    /// </remarks>
+    static abstract uint IntersectBoxes(byte* node, in Bvh.RayLanes r, float tMax, float* near);
+
+    /// <summary>The exit distance's widening, 1 + 2 gamma(3) rounded up.</summary>
+    const float Widening = 1.00000036f;
+}
+
+/// <summary>Eight children per node, 256 bytes (four cache lines): the node for processors without 512-bit vectors.</summary>
+internal unsafe struct WideNode8 : IWideNode
+{
+    public static int Width => 8;
+
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    public static uint IntersectBoxes(byte* node, in Bvh.RayLanes r, float tMax, float* near)
+    {
+        var planes = (Vector256<float>*)node;
+        Vector256<float> tx1 = (planes[0] - r.OX) * r.IDX, tx2 = (planes[3] - r.OX) * r.IDX;
+        Vector256<float> n = Vector256.MinNative(tx1, tx2), f = Vector256.MaxNative(tx1, tx2);
+        Vector256<float> ty1 = (planes[1] - r.OY) * r.IDY, ty2 = (planes[4] - r.OY) * r.IDY;
+        n = Vector256.MaxNative(n, Vector256.MinNative(ty1, ty2));
+        f = Vector256.MinNative(f, Vector256.MaxNative(ty1, ty2));
+        Vector256<float> tz1 = (planes[2] - r.OZ) * r.IDZ, tz2 = (planes[5] - r.OZ) * r.IDZ;
+        n = Vector256.MaxNative(n, Vector256.MinNative(tz1, tz2));
+        f = Vector256.MinNative(f, Vector256.MaxNative(tz1, tz2));
+        n = Vector256.MaxNative(n, Vector256<float>.Zero);
+        f = Vector256.MinNative(f * Vector256.Create(IWideNode.Widening), Vector256.Create(tMax));
+        n.Store(near);
+        return Vector256.LessThanOrEqual(n, f).ExtractMostSignificantBits() & *(uint*)(node + 7 * 32 + 4);
+    }
+}
+
+/// <summary>
+/// Sixteen children per node, 512 bytes, where 512-bit vectors are fast: one slab test covers twice the boxes
+/// in about the same time, and a ray crosses fewer levels (on the 128,000-triangle mesh of the benchmarks, 7% to 22%
+/// more incoherent rays per second in alternating runs).
+/// </summary>
+internal unsafe struct WideNode16 : IWideNode
+{
+    public static int Width => 16;
+
+    /// <summary>
+    /// Below about a thousand primitives the 8-wide tree was as fast or faster (6% on the Cornell box's few
+    /// dozen, which fit in one 16-wide node whose leaves a ray then all tests): the wide node pays in deep trees.
+    /// </summary>
+    public const int MinimumPrimitives = 1024;
+
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    public static uint IntersectBoxes(byte* node, in Bvh.RayLanes r, float tMax, float* near)
+    {
+        var planes = (Vector512<float>*)node;
+        Vector512<float> ox = Vector512.Create(r.OX, r.OX), oy = Vector512.Create(r.OY, r.OY), oz = Vector512.Create(r.OZ, r.OZ);
+        Vector512<float> idx = Vector512.Create(r.IDX, r.IDX), idy = Vector512.Create(r.IDY, r.IDY), idz = Vector512.Create(r.IDZ, r.IDZ);
+        Vector512<float> tx1 = (planes[0] - ox) * idx, tx2 = (planes[3] - ox) * idx;
+        Vector512<float> n = Vector512.MinNative(tx1, tx2), f = Vector512.MaxNative(tx1, tx2);
+        Vector512<float> ty1 = (planes[1] - oy) * idy, ty2 = (planes[4] - oy) * idy;
+        n = Vector512.MaxNative(n, Vector512.MinNative(ty1, ty2));
+        f = Vector512.MinNative(f, Vector512.MaxNative(ty1, ty2));
+        Vector512<float> tz1 = (planes[2] - oz) * idz, tz2 = (planes[5] - oz) * idz;
+        n = Vector512.MaxNative(n, Vector512.MinNative(tz1, tz2));
+        f = Vector512.MinNative(f, Vector512.MaxNative(tz1, tz2));
+        n = Vector512.MaxNative(n, Vector512<float>.Zero);
+        f = Vector512.MinNative(f * Vector512.Create(IWideNode.Widening), Vector512.Create(tMax));
+        n.Store(near);
+        return (uint)Vector512.LessThanOrEqual(n, f).ExtractMostSignificantBits() & *(uint*)(node + 7 * 64 + 4);
+    }
 }
 
 /// <summary>
@@ -56,28 +129,41 @@ internal sealed unsafe partial class Bvh
 {
     /// <summary>
     /// Deep enough for any wide tree collapsed from a binary tree of depth at most <see cref="StackSize"/>:
-    /// each level leaves at most seven siblings on the stack.
+    /// each level leaves at most W - 1 siblings on the stack.
     /// </summary>
-    private const int WideStackSize = (WideNode.Width - 1) * StackSize + WideNode.Width;
+    private static int WideStackSize<TNode>() where TNode : IWideNode => (TNode.Width - 1) * StackSize + TNode.Width;
 
-    // The 8-wide tree (root first) and the leaves' packets, in arrays the garbage collector never moves
+    // The wide tree (root first) and the leaves' packets, in arrays the garbage collector never moves
     // (the pinned object heap), read through pointers aligned to the cache line. The arrays are kept
     // only so that the memory lives as long as this BVH.
     private byte[] wideMemory = [], packetMemory = [];
-    private WideNode* wideNodes;
+    private byte* wideNodes;
     private PrimitivePacket* packets;
     private int packetCount;
 
-    /// <summary>Number of 8-wide nodes.</summary>
+    /// <summary>Children per wide node: <see cref="WideNode16"/>'s 16 where 512-bit vectors are fast, else <see cref="WideNode8"/>'s 8.</summary>
+    internal int NodeWidth { get; }
+
+    /// <summary>
+    /// The node width that traverses fastest here: 16 for a tree of at least <see cref="WideNode16.MinimumPrimitives"/>
+    /// primitives where 512-bit vectors are fast, else 8.
+    /// </summary>
+    internal static int DefaultNodeWidth(int primitiveCount) =>
+        Vector512.IsHardwareAccelerated && primitiveCount >= WideNode16.MinimumPrimitives ? WideNode16.Width : WideNode8.Width;
+
+    /// <summary>Bytes per wide node (see <see cref="IWideNode"/>).</summary>
+    private int NodeBytes => 32 * NodeWidth;
+
+    /// <summary>Number of wide nodes.</summary>
     internal int WideNodeCount { get; private set; }
 
     /// <summary>Number of primitive packets in the leaves.</summary>
     internal int PacketCount => packetCount;
 
     /// <summary>
-    /// Collapses the binary tree into wide nodes of up to eight children, choosing for each binary node which
-    /// of its descendants become the wide node's children by the surface area heuristic (see
-    /// <see cref="PlanCollapse"/>). A ray then tests eight boxes with one slab test instead of two with two.
+    /// Collapses the binary tree into wide nodes of up to <see cref="NodeWidth"/> children, choosing for each
+    /// binary node which of its descendants become the wide node's children by the surface area heuristic (see
+    /// <see cref="PlanCollapse"/>). A ray then tests 8 or 16 boxes with one slab test instead of two with two.
     /// Each binary leaf becomes one packet (or a run of them), laid out in the order the collapse meets them.
     /// </summary>
     private void BuildWide()
@@ -95,17 +181,17 @@ internal sealed unsafe partial class Bvh
             packetsNeeded += Packets(node.Count - spheres) + Packets(spheres);
         }
         if (Primitives.Length > 0) PlanCollapse();
-        wideNodes = Allocate<WideNode>(Primitives.Length > 0 ? CountWide(0) : 1, out wideMemory);
+        wideNodes = Allocate<byte>((Primitives.Length > 0 ? CountWide(0) : 1) * NodeBytes, out wideMemory);
         packets = Allocate<PrimitivePacket>(packetsNeeded, out packetMemory);
         if (Primitives.Length > 0) AddWide(0);
         collapseCost = [];
         collapseSplit = collapseOwnSplit = [];
     }
 
-    // The collapse plan, per binary node n and number of slots k = 1..8 (index 8 n + k - 1): the least SAH cost
-    // of the subtree of n in at most k child slots of a wide node, and how: -1 as one slot (a leaf, or a wide
-    // node of its own), j > 0 as j slots for the left child's subtree and k - j for the right's. And per inner
-    // node, how the eight slots of the wide node made for it are shared between its two children.
+    // The collapse plan, per binary node n and number of slots k = 1..W (index W n + k - 1, W the node width):
+    // the least SAH cost of the subtree of n in at most k child slots of a wide node, and how: -1 as one slot (a
+    // leaf, or a wide node of its own), j > 0 as j slots for the left child's subtree and k - j for the right's.
+    // And per inner node, how the W slots of the wide node made for it are shared between its two children.
     private float[] collapseCost = [];
     private sbyte[] collapseSplit = [], collapseOwnSplit = [];
 
@@ -114,12 +200,12 @@ internal sealed unsafe partial class Bvh
     /// Karras and Laine, "Efficient incoherent ray traversal on GPUs through compressed wide BVHs", 2017,
     /// without their re-splitting of leaves). A child slot is a leaf, tested when the ray enters its box
     /// (cost: its packets times <see cref="IntersectionCost"/>, times its box's area), or a wide node, whose own
-    /// box test costs <see cref="TraversalCost"/> times its area plus the best use of its eight slots. Opening
+    /// box test costs <see cref="TraversalCost"/> times its area plus the best use of its W slots. Opening
     /// the largest child first, as before, left half the slots empty near the leaves: twice the nodes.
     /// </summary>
     private void PlanCollapse()
     {
-        const int W = WideNode.Width;
+        int W = NodeWidth;
         collapseCost = GC.AllocateUninitializedArray<float>(W * NodeCount);
         collapseSplit = GC.AllocateUninitializedArray<sbyte>(W * NodeCount);
         collapseOwnSplit = GC.AllocateUninitializedArray<sbyte>(NodeCount);
@@ -140,7 +226,7 @@ internal sealed unsafe partial class Bvh
                 continue;
             }
             int l = W * node.LeftFirst, r = W * (node.LeftFirst + 1);
-            // As a wide node of its own: its box test, then its eight slots shared between the two children.
+            // As a wide node of its own: its box test, then its W slots shared between the two children.
             // (The first share stands when every cost is infinite: boxes whose area overflows a float.)
             float own = float.PositiveInfinity;
             collapseOwnSplit[n] = 1;
@@ -178,7 +264,7 @@ internal sealed unsafe partial class Bvh
     /// <summary>How many wide nodes the plan makes for the subtree of binary node <paramref name="binaryIndex"/>.</summary>
     private int CountWide(int binaryIndex)
     {
-        Span<int> slots = stackalloc int[WideNode.Width];
+        Span<int> slots = stackalloc int[NodeWidth];
         int count = Slots(binaryIndex, slots), wide = 1;
         for (int i = 0; i < count; i++)
             if (!Nodes[slots[i]].IsLeaf) wide += CountWide(slots[i]);
@@ -194,7 +280,7 @@ internal sealed unsafe partial class Bvh
         {
             int left = collapseOwnSplit[binaryIndex];
             CollectSlots(Nodes[binaryIndex].LeftFirst, left, slots, ref count);
-            CollectSlots(Nodes[binaryIndex].LeftFirst + 1, WideNode.Width - left, slots, ref count);
+            CollectSlots(Nodes[binaryIndex].LeftFirst + 1, NodeWidth - left, slots, ref count);
         }
         return count;
     }
@@ -202,7 +288,7 @@ internal sealed unsafe partial class Bvh
     /// <summary>The children of a wide node for binary node <paramref name="n"/> given <paramref name="k"/> slots, by the plan.</summary>
     private void CollectSlots(int n, int k, Span<int> slots, ref int count)
     {
-        sbyte how = collapseSplit[WideNode.Width * n + k - 1];
+        sbyte how = collapseSplit[NodeWidth * n + k - 1];
         if (how < 0)
         {
             slots[count++] = n;
@@ -226,12 +312,13 @@ internal sealed unsafe partial class Bvh
 
     private int AddWide(int binaryIndex)
     {
-        Span<int> open = stackalloc int[WideNode.Width];
+        Span<int> open = stackalloc int[NodeWidth];
         int count = Slots(binaryIndex, open);
         int index = WideNodeCount++;
-        WideNode node = default;
-        const int W = WideNode.Width;
-        float* box = (float*)&node;
+        int W = NodeWidth;
+        byte* node = wideNodes + (long)index * NodeBytes;
+        new Span<byte>(node, NodeBytes).Clear();
+        float* box = (float*)node;
         for (int i = 0; i < 6 * W; i++) box[i] = float.PositiveInfinity;
         for (int i = 0; i < count; i++)
         {
@@ -242,18 +329,18 @@ internal sealed unsafe partial class Bvh
             (box[i], box[W + i], box[2 * W + i]) = (MathF.BitDecrement(c.Min.X), MathF.BitDecrement(c.Min.Y), MathF.BitDecrement(c.Min.Z));
             (box[3 * W + i], box[4 * W + i], box[5 * W + i]) = (MathF.BitIncrement(c.Max.X), MathF.BitIncrement(c.Max.Y), MathF.BitIncrement(c.Max.Z));
         }
-        int* children = (int*)&node.Children;
+        int* children = (int*)(node + 24 * W);
+        uint* leafMask = (uint*)(children + W), childMask = leafMask + 1;
         for (int i = 0; i < count; i++)
         {
             if (Nodes[open[i]].IsLeaf)
             {
                 children[i] = ~AddPackets(in Nodes[open[i]]);
-                node.LeafMask |= 1u << i;
+                *leafMask |= 1u << i;
             }
             else children[i] = AddWide(open[i]);
-            node.ChildMask |= 1u << i;
+            *childMask |= 1u << i;
         }
-        wideNodes[index] = node;
         return index;
     }
 
@@ -313,42 +400,9 @@ internal sealed unsafe partial class Bvh
     }
 
     /// <summary>
-    /// The slab test of a ray against a wide node's eight boxes: a bit per lane whose box the ray enters
-    /// before <paramref name="tMax"/>, and the entry distances.
-    /// </summary>
-    /// <remarks>
-    /// Vector256 arithmetic, which is fast here (unlike System.Numerics' 12-byte Vector3, see
-    /// <see cref="Primitive.Intersect"/>). MinNative/MaxNative are the processor's min and max; IEEE
-    /// min and max add NaN and signed-zero handling. A NaN (0 * infinity) arises only for a ray that does not
-    /// move along an axis and lies exactly on a face of a node's widened box (see <see cref="AddWide"/>): such a
-    /// ray is outside the true box and cannot hit what is in it, so whether it enters does not matter.
-    /// </remarks>
-    [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    private static uint IntersectBoxes(WideNode* node, in RayLanes r, float tMax, out Vector256<float> near)
-    {
-        // (p - O) / D as a subtraction and then a product: a ray that lies in a box's face gets exactly 0
-        // there, and enters the box. (A fused p * (1 / D) - O / D rounds O / D first and can miss it.)
-        Vector256<float> tx1 = (node->MinX - r.OX) * r.IDX, tx2 = (node->MaxX - r.OX) * r.IDX;
-        Vector256<float> n = Vector256.MinNative(tx1, tx2), f = Vector256.MaxNative(tx1, tx2);
-        Vector256<float> ty1 = (node->MinY - r.OY) * r.IDY, ty2 = (node->MaxY - r.OY) * r.IDY;
-        n = Vector256.MaxNative(n, Vector256.MinNative(ty1, ty2));
-        f = Vector256.MinNative(f, Vector256.MaxNative(ty1, ty2));
-        Vector256<float> tz1 = (node->MinZ - r.OZ) * r.IDZ, tz2 = (node->MaxZ - r.OZ) * r.IDZ;
-        n = Vector256.MaxNative(n, Vector256.MinNative(tz1, tz2));
-        f = Vector256.MinNative(f, Vector256.MaxNative(tz1, tz2));
-        n = Vector256.MaxNative(n, Vector256<float>.Zero);
-        // The exit distance made larger by 1 + 2 gamma(3) (Ize, "Robust BVH ray traversal", 2013): (p - O) / D is
-        // rounded, and a box of no thickness (a wall, a floor mesh) otherwise lets rays aimed at its edges slip
-        // between the rounded entry and exit of one slab and miss hits a loop over its triangles finds.
-        f = Vector256.MinNative(f * Vector256.Create(1.00000036f), Vector256.Create(tMax));
-        near = n;
-        return Vector256.LessThanOrEqual(n, f).ExtractMostSignificantBits() & node->ChildMask;
-    }
-
-    /// <summary>
     /// A ray's origin, direction and inverse direction broadcast to eight lanes: a node's eight boxes, a packet's eight primitives.
     /// </summary>
-    private readonly struct RayLanes
+    internal readonly struct RayLanes
     {
         public readonly Vector256<float> OX, OY, OZ, DX, DY, DZ, IDX, IDY, IDZ;
 
@@ -424,22 +478,22 @@ internal sealed unsafe partial class Bvh
     /// </remarks>
     internal bool Intersect(ref Ray ray)
     {
-        bool hit = IntersectTree(ref ray);
+        bool hit = NodeWidth == WideNode16.Width ? IntersectTree<WideNode16>(ref ray) : IntersectTree<WideNode8>(ref ray);
         // The nodes and packets are read through pointers into arrays only this object holds.
         GC.KeepAlive(this);
         return hit;
     }
 
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    private bool IntersectTree(ref Ray ray)
+    private bool IntersectTree<TNode>(ref Ray ray) where TNode : IWideNode
     {
         if (packetCount == 0) return false;
         var lanes = new RayLanes(ray.O, ray.D);
         // Raw stacks: their depth is bounded by WideStackSize (see there), and the loop indexes them often.
-        int* stack = stackalloc int[WideStackSize];
-        float* stackNear = stackalloc float[WideStackSize];
-        float* laneNear = stackalloc float[WideNode.Width];
-        WideNode* nodes = wideNodes;
+        int* stack = stackalloc int[WideStackSize<TNode>()];
+        float* stackNear = stackalloc float[WideStackSize<TNode>()];
+        float* laneNear = stackalloc float[TNode.Width];
+        byte* nodes = wideNodes;
         // The boxes and packets are tested against the ray's own length, not against the nearest hit so far:
         // then a node's tests need not wait for the tests of the leaves before it, and the processor overlaps
         // them. The nearest hit still prunes, through the stack (and best keeps only nearer hits). Two hits at
@@ -450,10 +504,11 @@ internal sealed unsafe partial class Bvh
         int sp = 0, code = 0;
         while (true)
         {
-            WideNode* node = nodes + code;
-            uint mask = IntersectBoxes(node, in lanes, tMax, out Vector256<float> near);
-            int* children = (int*)&node->Children;
-            uint leaves = mask & node->LeafMask;
+            byte* node = nodes + (nint)code * (32 * TNode.Width);
+            uint mask = TNode.IntersectBoxes(node, in lanes, tMax, laneNear);
+            int* children = (int*)(node + 24 * TNode.Width);
+            uint leafMask = *(uint*)(children + TNode.Width);
+            uint leaves = mask & leafMask;
             if (leaves != 0)
             {
                 do
@@ -463,10 +518,9 @@ internal sealed unsafe partial class Bvh
                 } while (leaves != 0);
                 tBest = best.Nearest().ToScalar();
             }
-            mask &= ~node->LeafMask;
+            mask &= ~leafMask;
             if (mask != 0)
             {
-                near.Store(laneNear);
                 int a = BitOperations.TrailingZeroCount(mask);
                 mask &= mask - 1;
                 if (mask == 0)
@@ -589,28 +643,30 @@ internal sealed unsafe partial class Bvh
     /// <summary>True when any primitive lies on the ray closer than <paramref name="tMax"/> (early exit: shadow rays).</summary>
     internal bool IsOccluded(Vector3 O, Vector3 D, float tMax)
     {
-        bool occluded = IsOccludedInTree(O, D, tMax);
+        bool occluded = NodeWidth == WideNode16.Width ? IsOccludedInTree<WideNode16>(O, D, tMax) : IsOccludedInTree<WideNode8>(O, D, tMax);
         // The nodes and packets are read through pointers into arrays only this object holds.
         GC.KeepAlive(this);
         return occluded;
     }
 
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    private bool IsOccludedInTree(Vector3 O, Vector3 D, float tMax)
+    private bool IsOccludedInTree<TNode>(Vector3 O, Vector3 D, float tMax) where TNode : IWideNode
     {
         if (packetCount == 0) return false;
         var lanes = new RayLanes(O, D);
-        int* stack = stackalloc int[WideStackSize];
-        WideNode* nodes = wideNodes;
+        int* stack = stackalloc int[WideStackSize<TNode>()];
+        float* laneNear = stackalloc float[TNode.Width];
+        byte* nodes = wideNodes;
         int sp = 0, code = 0;
         while (true)
         {
-            WideNode* node = nodes + code;
-            uint mask = IntersectBoxes(node, in lanes, tMax, out _);
-            int* children = (int*)&node->Children;
-            for (uint leaves = mask & node->LeafMask; leaves != 0; leaves &= leaves - 1)
+            byte* node = nodes + (nint)code * (32 * TNode.Width);
+            uint mask = TNode.IntersectBoxes(node, in lanes, tMax, laneNear);
+            int* children = (int*)(node + 24 * TNode.Width);
+            uint leafMask = *(uint*)(children + TNode.Width);
+            for (uint leaves = mask & leafMask; leaves != 0; leaves &= leaves - 1)
                 if (OccludesLeaf(packets + ~children[BitOperations.TrailingZeroCount(leaves)], in lanes, tMax)) return true;
-            for (mask &= ~node->LeafMask; mask != 0; mask &= mask - 1)
+            for (mask &= ~leafMask; mask != 0; mask &= mask - 1)
                 stack[sp++] = children[BitOperations.TrailingZeroCount(mask)];
             if (sp == 0) return false;
             code = stack[--sp];

@@ -19,24 +19,29 @@ public class TraversalTests
 {
     private const float RelativeTolerance = 1e-5f;
 
-    public static TheoryData<int, int> Soups => new()
+    /// <summary>Both node widths the BVH builds (<see cref="WideNode8"/>, <see cref="WideNode16"/>), whichever this processor would choose.</summary>
+    public static TheoryData<int> Widths => new() { WideNode8.Width, WideNode16.Width };
+
+    /// <summary>Seed, number of primitives, node width.</summary>
+    public static TheoryData<int, int, int> Soups
     {
-        { 1, 1 },
-        { 2, 3 },
-        { 3, 5 },
-        { 4, 17 },
-        { 5, 64 },
-        { 6, 300 },
-        { 7, 2000 },
-    };
+        get
+        {
+            var soups = new TheoryData<int, int, int>();
+            foreach (int width in new[] { WideNode8.Width, WideNode16.Width })
+                foreach ((int seed, int count) in new[] { (1, 1), (2, 3), (3, 5), (4, 17), (5, 64), (6, 300), (7, 2000) })
+                    soups.Add(seed, count, width);
+            return soups;
+        }
+    }
 
     [Theory]
     [MemberData(nameof(Soups))]
-    public void NearestHitMatchesBruteForce(int seed, int primitiveCount)
+    public void NearestHitMatchesBruteForce(int seed, int primitiveCount, int nodeWidth)
     {
         var rng = new Rng((ulong)seed);
         Primitive[] soup = RandomSoup(ref rng, primitiveCount);
-        var bvh = new Bvh(soup);
+        var bvh = new Bvh(soup, nodeWidth);
         int rays = RayCount(primitiveCount), hits = 0;
         for (int r = 0; r < rays; r++)
         {
@@ -70,11 +75,11 @@ public class TraversalTests
 
     [Theory]
     [MemberData(nameof(Soups))]
-    public void IsOccludedMatchesBruteForce(int seed, int primitiveCount)
+    public void IsOccludedMatchesBruteForce(int seed, int primitiveCount, int nodeWidth)
     {
         var rng = new Rng((ulong)seed + 1000);
         Primitive[] soup = RandomSoup(ref rng, primitiveCount);
-        var bvh = new Bvh(soup);
+        var bvh = new Bvh(soup, nodeWidth);
         int rays = RayCount(primitiveCount), occluded = 0, clear = 0;
         for (int r = 0; r < rays; r++)
         {
@@ -134,15 +139,16 @@ public class TraversalTests
     /// Copies of one triangle, one quad and one sphere cannot be told apart by any split, so they end in
     /// leaves of more than one packet's eight primitives, which span several packets; every copy must still be found.
     /// </summary>
-    [Fact]
-    public void LeavesOfCoincidentPrimitivesMatchBruteForce()
+    [Theory]
+    [MemberData(nameof(Widths))]
+    public void LeavesOfCoincidentPrimitivesMatchBruteForce(int nodeWidth)
     {
         var rng = new Rng(31UL);
         var soup = new List<Primitive>(RandomSoup(ref rng, 50));
         for (int i = 0; i < 40; i++) soup.Add(Primitive.Triangle(new(0.2f, 0.2f, 0.5f), new(0.8f, 0.3f, 0.5f), new(0.4f, 0.9f, 0.5f)));
         for (int i = 0; i < 20; i++) soup.Add(Primitive.Quad(new(0.1f, 0.1f, 0.7f), new(0.5f, 0, 0), new(0, 0.5f, 0)));
         for (int i = 0; i < 20; i++) soup.Add(Primitive.Sphere(new(0.6f, 0.6f, 0.3f), 0.15f));
-        var bvh = new Bvh(soup.ToArray());
+        var bvh = new Bvh(soup.ToArray(), nodeWidth);
         Assert.Contains(bvh.Nodes.Take(bvh.NodeCount), n => n.IsLeaf && n.Count > PrimitivePacket.Width);
         int hits = 0;
         for (int r = 0; r < 3000; r++)
@@ -164,12 +170,13 @@ public class TraversalTests
     /// box planes, where a careless slab test computes 0 times infinity = NaN. Such a ray once entered the
     /// unused lanes of a node and never returned; now it must agree with the brute force, and return.
     /// </summary>
-    [Fact]
-    public void RaysInBoxFacesMatchBruteForce()
+    [Theory]
+    [MemberData(nameof(Widths))]
+    public void RaysInBoxFacesMatchBruteForce(int nodeWidth)
     {
         var rng = new Rng(77UL);
         Primitive[] soup = RandomSoup(ref rng, 300);
-        var bvh = new Bvh(soup);
+        var bvh = new Bvh(soup, nodeWidth);
         int hits = 0;
         for (int r = 0; r < 4000; r++)
         {
@@ -205,12 +212,15 @@ public class TraversalTests
     /// the floor at y = 0 missed (Ize, "Robust BVH ray traversal"); every hit must now be found.
     /// </summary>
     [Theory]
-    [InlineData(0f, 1f)]
-    [InlineData(0f, 10f)]
-    [InlineData(0f, 100f)]
-    [InlineData(0.7f, 1f)]
-    [InlineData(0.7f, 100f)]
-    public void RaysAtTheEdgesOfAFloorMeshMatchBruteForce(float height, float distance)
+    [InlineData(0f, 1f, 8)]
+    [InlineData(0f, 10f, 8)]
+    [InlineData(0f, 100f, 8)]
+    [InlineData(0.7f, 1f, 8)]
+    [InlineData(0.7f, 100f, 8)]
+    [InlineData(0f, 1f, 16)]
+    [InlineData(0f, 100f, 16)]
+    [InlineData(0.7f, 10f, 16)]
+    public void RaysAtTheEdgesOfAFloorMeshMatchBruteForce(float height, float distance, int nodeWidth)
     {
         const int N = 16;
         var grid = new List<Primitive>();
@@ -224,7 +234,7 @@ public class TraversalTests
                 grid.Add(Primitive.Triangle(a, d, c));
             }
         }
-        var bvh = new Bvh(grid.ToArray());
+        var bvh = new Bvh(grid.ToArray(), nodeWidth);
         var rng = new Rng(11UL);
         int hits = 0;
         for (int r = 0; r < 20_000; r++)
@@ -249,11 +259,12 @@ public class TraversalTests
     }
 
     /// <summary>A ray whose length is NaN (a kernel's bug) hits nothing, rather than throwing from inside the traversal.</summary>
-    [Fact]
-    public void A_ray_of_NaN_length_hits_nothing()
+    [Theory]
+    [MemberData(nameof(Widths))]
+    public void A_ray_of_NaN_length_hits_nothing(int nodeWidth)
     {
         var rng = new Rng(5UL);
-        var bvh = new Bvh(RandomSoup(ref rng, 100));
+        var bvh = new Bvh(RandomSoup(ref rng, 100), nodeWidth);
         var ray = new Ray(new Vector3(0.5f), Vector3.UnitX, float.NaN);
         Assert.False(bvh.Intersect(ref ray));
         Assert.False(bvh.IsOccluded(ray.O, ray.D, float.NaN));
@@ -261,10 +272,11 @@ public class TraversalTests
 
     private static float Component(Vector3 v, int axis) => axis switch { 0 => v.X, 1 => v.Y, _ => v.Z };
 
-    [Fact]
-    public void EmptyBvhHitsNothing()
+    [Theory]
+    [MemberData(nameof(Widths))]
+    public void EmptyBvhHitsNothing(int nodeWidth)
     {
-        var bvh = new Bvh(ReadOnlySpan<Primitive>.Empty);
+        var bvh = new Bvh(ReadOnlySpan<Primitive>.Empty, nodeWidth);
         var ray = new Ray(Vector3.Zero, Vector3.UnitX);
         Assert.False(bvh.Intersect(ref ray));
         Assert.False(bvh.IsOccluded(Vector3.Zero, Vector3.UnitX, Ray.NoLimit));

@@ -19,6 +19,10 @@ public class BvhBenchmarks
     public const int TriangleCount = 2 * Rings * Segments;
     public const int RayCount = 1 << 16;
 
+    /// <summary>Children per wide node: 16 is what the renderer builds for a mesh this size where 512-bit vectors are fast, 8 elsewhere.</summary>
+    [Params(8, 16)]
+    public int NodeWidth { get; set; }
+
     private Primitive[] triangles = [];
     private Bvh bvh = null!;
     private Ray[] bounces = [];
@@ -28,7 +32,7 @@ public class BvhBenchmarks
     public void Setup()
     {
         triangles = DisplacedSphere(Rings, Segments, seed: 1);
-        bvh = new Bvh(triangles);
+        bvh = new Bvh(triangles, NodeWidth);
         (bounces, shadowRays) = DiffuseRays(triangles, RayCount, seed: 2);
     }
 
@@ -94,7 +98,7 @@ public class BvhBenchmarks
     }
 
     [Benchmark]
-    public int Build() => new Bvh(triangles).NodeCount;
+    public int Build() => new Bvh(triangles, NodeWidth).NodeCount;
 
     [Benchmark(OperationsPerInvoke = RayCount)]
     public int DiffuseBounces()
