@@ -31,6 +31,8 @@ internal sealed unsafe partial class Bvh
 
     internal BvhNode[] Nodes;
     internal int NodeCount;
+    /// <summary>Per binary node: true for a leaf stored as an <see cref="IndexedLeaf"/> (see <see cref="IsIndexable"/>).</summary>
+    internal bool[] Indexed = [];
     /// <summary>The primitives in leaf order.</summary>
     internal readonly Primitive[] Primitives;
     /// <summary>For each leaf-ordered primitive, its index in the input.</summary>
@@ -44,11 +46,17 @@ internal sealed unsafe partial class Bvh
 
     /// <param name="primitives">What the tree holds.</param>
     /// <param name="nodeWidth">Children per wide node, 8 or 16; 0 for the width that traverses these fastest here (<see cref="DefaultNodeWidth"/>).</param>
-    public Bvh(ReadOnlySpan<Primitive> primitives, int nodeWidth = 0)
+    /// <param name="indexedLeaves">
+    /// Whether leaves of a mesh's triangles may be stored as <see cref="IndexedLeaf"/>s (16 triangles on their
+    /// shared corners); null where the processor has AVX-512, which their test needs.
+    /// </param>
+    public Bvh(ReadOnlySpan<Primitive> primitives, int nodeWidth = 0, bool? indexedLeaves = null)
     {
         if (nodeWidth == 0) nodeWidth = DefaultNodeWidth(primitives.Length);
         if (nodeWidth != WideNode8.Width && nodeWidth != WideNode16.Width) throw new ArgumentOutOfRangeException(nameof(nodeWidth), nodeWidth, "a wide node has 8 or 16 children");
         NodeWidth = nodeWidth;
+        useIndexed = indexedLeaves ?? IndexedLeaf.IsSupported;
+        if (useIndexed && !IndexedLeaf.IsSupported) throw new PlatformNotSupportedException("indexed leaves need AVX-512");
         int n = primitives.Length;
         Order = new int[n];
         boxMin = GC.AllocateUninitializedArray<Vector128<float>>(n);
@@ -63,9 +71,12 @@ internal sealed unsafe partial class Bvh
         // Nodes past NodeCount are never read.
         Nodes = GC.AllocateUninitializedArray<BvhNode>(Math.Max(1, 2 * n - 1));
         NodeCount = 1;
+        Indexed = useIndexed ? new bool[Nodes.Length] : [];
+        source = useIndexed ? primitives.ToArray() : [];
         Nodes[0] = new BvhNode { LeftFirst = 0, Count = n };
         UpdateBounds(0, out Vector128<float> centroidMin, out Vector128<float> centroidMax);
-        if (n > 0) Subdivide(0, 0, centroidMin, centroidMax);
+        if (n > 0) Subdivide(0, 0, centroidMin, centroidMax, indexable: false);
+        source = [];
         Primitives = GC.AllocateUninitializedArray<Primitive>(n);
         for (int i = 0; i < n; i++) Primitives[i] = primitives[Order[i]];
         BuildWide();
@@ -73,6 +84,7 @@ internal sealed unsafe partial class Bvh
         // from the 2n - 1 reserved to those made.
         boxMin = boxMax = [];
         Array.Resize(ref Nodes, Math.Max(1, NodeCount));
+        if (useIndexed) Array.Resize(ref Indexed, Nodes.Length);
     }
 
     public int Depth { get; private set; }
@@ -99,14 +111,17 @@ internal sealed unsafe partial class Bvh
         node.Max = max.AsVector3();
     }
 
-    private void Subdivide(int nodeIndex, int depth, Vector128<float> centroidMin, Vector128<float> centroidMax)
+    /// <param name="indexable">Known to fit an <see cref="IndexedLeaf"/> (a part of a node that does), so not checked again.</param>
+    private void Subdivide(int nodeIndex, int depth, Vector128<float> centroidMin, Vector128<float> centroidMax, bool indexable)
     {
         Depth = Math.Max(Depth, depth);
         ref BvhNode node = ref Nodes[nodeIndex];
+        indexable = useIndexed && node.Count <= IndexedLeaf.Width && (indexable || IsIndexable(node.LeftFirst, node.Count));
+        if (useIndexed) Indexed[nodeIndex] = indexable;
         if (node.Count <= 1 || depth >= StackSize - 2) return;
-        float leafCost = IntersectionCost * Packets(node.Count);
-        Split split = FindBestSplit(in node, centroidMin, centroidMax);
-        if (split.Axis < 0 || (split.Cost >= leafCost && node.Count <= MaxLeafSize)) return;
+        float leafCost = IntersectionCost * LeafTests(node.Count, indexable);
+        Split split = FindBestSplit(in node, centroidMin, centroidMax, indexable);
+        if (split.Axis < 0 || (split.Cost >= leafCost && (indexable || node.Count <= MaxLeafSize))) return;
 
         // Partition by bin, with the same arithmetic as the binning, so the sides hold exactly the counted primitives.
         int axis = split.Axis;
@@ -150,8 +165,39 @@ internal sealed unsafe partial class Bvh
         }
         node.LeftFirst = left;
         node.Count = 0;
-        Subdivide(left, depth + 1, leftCMin, leftCMax);
-        Subdivide(left + 1, depth + 1, rightCMin, rightCMax);
+        if (useIndexed) Indexed[nodeIndex] = false;
+        Subdivide(left, depth + 1, leftCMin, leftCMax, indexable);
+        Subdivide(left + 1, depth + 1, rightCMin, rightCMax, indexable);
+    }
+
+    private readonly bool useIndexed;
+    /// <summary>The input, in input order, while the build checks which leaves fit an <see cref="IndexedLeaf"/>.</summary>
+    private Primitive[] source = [];
+
+    /// <summary>
+    /// What an indexed leaf's test costs in packet tests: twice the lanes and the corners' permutes, in about the
+    /// time of one 8-lane test. (Priced from 0.75 to 2.5, the 128k-triangle benchmark ran the same within its
+    /// noise; 1 makes the fewest leaves.)
+    /// </summary>
+    private const float IndexedLeafTests = 1f;
+
+    /// <summary>
+    /// Whether primitives <paramref name="first"/> .. + <paramref name="count"/> (in build order) fit one
+    /// <see cref="IndexedLeaf"/>: all triangles, at most <see cref="IndexedLeaf.Width"/> distinct corners among
+    /// them, and each triangle's edges recovered to the bit from its corners (<c>(A + E1) - A == E1</c>), so that
+    /// the indexed test computes exactly what <see cref="Primitive.Intersect"/> does.
+    /// </summary>
+    private bool IsIndexable(int first, int count)
+    {
+        Span<Vector3> corners = stackalloc Vector3[IndexedLeaf.Width];
+        int used = 0;
+        for (int i = first; i < first + count; i++)
+        {
+            ref Primitive p = ref source[Order[i]];
+            if (p.Kind != PrimitiveKind.Triangle || !IndexedLeaf.Corners(in p, out Vector3 b, out Vector3 c)) return false;
+            if (!IndexedLeaf.AddCorner(corners, ref used, p.A) || !IndexedLeaf.AddCorner(corners, ref used, b) || !IndexedLeaf.AddCorner(corners, ref used, c)) return false;
+        }
+        return true;
     }
 
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
@@ -183,7 +229,7 @@ internal sealed unsafe partial class Bvh
     /// price every split plane by the surface area heuristic: traversal cost plus each side's packet count
     /// (<see cref="Packets"/>) times its area relative to the parent's.
     /// </summary>
-    private Split FindBestSplit(in BvhNode node, Vector128<float> centroidMin, Vector128<float> centroidMax)
+    private Split FindBestSplit(in BvhNode node, Vector128<float> centroidMin, Vector128<float> centroidMax, bool indexable)
     {
         var best = new Split { Axis = -1, Cost = float.PositiveInfinity };
         Span<Vector128<float>> binMin = stackalloc Vector128<float>[3 * Bins], binMax = stackalloc Vector128<float>[3 * Bins];
@@ -231,7 +277,7 @@ internal sealed unsafe partial class Bvh
                 lMin = Vector128.Min(lMin, binMin[o + b]);
                 lMax = Vector128.Max(lMax, binMax[o + b]);
                 if (lSum == 0 || rightCount[b] == 0) continue;
-                float cost = TraversalCost + IntersectionCost * (Packets(lSum) * HalfArea(lMin, lMax) + Packets(rightCount[b]) * rightArea[b]) / parentArea;
+                float cost = TraversalCost + IntersectionCost * (LeafTests(lSum, indexable) * HalfArea(lMin, lMax) + LeafTests(rightCount[b], indexable) * rightArea[b]) / parentArea;
                 if (cost < best.Cost)
                 {
                     best.Cost = cost;
@@ -260,6 +306,9 @@ internal sealed unsafe partial class Bvh
 
     /// <summary>How many packets (<see cref="PrimitivePacket.Width"/> lanes) <paramref name="count"/> primitives fill: a leaf costs one SIMD test per packet, not one per primitive.</summary>
     private static int Packets(int count) => (count + PrimitivePacket.Width - 1) / PrimitivePacket.Width;
+
+    /// <summary>What testing <paramref name="count"/> primitives as a leaf costs, in packet tests: packets, or indexed leaves for a part of a node that fits one (<see cref="IsIndexable"/>).</summary>
+    private static float LeafTests(int count, bool indexable) => indexable ? IndexedLeafTests : Packets(count);
 
     private static float HalfArea(Vector128<float> min, Vector128<float> max)
     {

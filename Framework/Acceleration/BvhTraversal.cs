@@ -9,8 +9,9 @@ namespace PathTracing.Acceleration;
 /// A node of the wide BVH the binary one is collapsed into, <c>W</c> children wide (<see cref="WideNode8"/>,
 /// <see cref="WideNode16"/>), as raw memory of 32 W bytes: six planes of W floats (the children's MinX, MinY,
 /// MinZ, MaxX, MaxY, MaxZ, one lane per child, so one slab test covers all W boxes), W children, then two
-/// masks. A child is a wide node's index (&gt;= 0), or the bitwise complement of the first
-/// <see cref="PrimitivePacket"/> of a leaf (&lt; 0). An unused lane's box is +infinity on every side, which
+/// masks. A child is a wide node's index (&gt;= 0), or for a leaf (&lt; 0) the bitwise complement of its code:
+/// its first 64-byte line among the leaves, times 2, plus 1 for an <see cref="IndexedLeaf"/> (0 for a run of
+/// <see cref="PrimitivePacket"/>s). An unused lane's box is +infinity on every side, which
 /// no ray enters, so its child is never read. The leaf mask has a bit per lane whose child is a leaf, so a ray
 /// tests the leaves it enters at once and stacks only inner nodes; the child mask a bit per lane that holds a
 /// child, so a ray with a NaN in it enters no unused lane, whatever its boxes say.
@@ -136,10 +137,11 @@ internal sealed unsafe partial class Bvh
     // The wide tree (root first) and the leaves' packets, in arrays the garbage collector never moves
     // (the pinned object heap), read through pointers aligned to the cache line. The arrays are kept
     // only so that the memory lives as long as this BVH.
-    private byte[] wideMemory = [], packetMemory = [];
+    private byte[] wideMemory = [], leafMemory = [];
     private byte* wideNodes;
-    private PrimitivePacket* packets;
-    private int packetCount;
+    /// <summary>The leaves, <see cref="PrimitivePacket"/>s and <see cref="IndexedLeaf"/>s, in 64-byte lines (a leaf child's code is ~(line * 2 + 1 if indexed)).</summary>
+    private byte* leaves;
+    private int leafLines, packetCount, indexedCount;
 
     /// <summary>Children per wide node: <see cref="WideNode16"/>'s 16 where 512-bit vectors are fast, else <see cref="WideNode8"/>'s 8.</summary>
     internal int NodeWidth { get; }
@@ -160,6 +162,12 @@ internal sealed unsafe partial class Bvh
     /// <summary>Number of primitive packets in the leaves.</summary>
     internal int PacketCount => packetCount;
 
+    /// <summary>Number of indexed leaves.</summary>
+    internal int IndexedLeafCount => indexedCount;
+
+    /// <summary>Bytes of the wide nodes and leaves, what a ray's traversal reads.</summary>
+    internal long TraversalBytes => (long)WideNodeCount * NodeBytes + (long)leafLines * 64;
+
     /// <summary>
     /// Collapses the binary tree into wide nodes of up to <see cref="NodeWidth"/> children, choosing for each
     /// binary node which of its descendants become the wide node's children by the surface area heuristic (see
@@ -170,19 +178,24 @@ internal sealed unsafe partial class Bvh
     {
         // Sized exactly before they are filled: the wide nodes by the collapse plan, and the packets at one per
         // eight flat primitives and one per eight spheres of each leaf.
-        int packetsNeeded = 0;
+        long linesNeeded = 0;
         for (int i = 0; i < NodeCount; i++)
         {
             ref BvhNode node = ref Nodes[i];
             if (!node.IsLeaf) continue;
+            if (IsIndexed(i))
+            {
+                linesNeeded += sizeof(IndexedLeaf) / 64;
+                continue;
+            }
             int spheres = 0;
             for (int p = node.LeftFirst; p < node.LeftFirst + node.Count; p++)
                 if (Primitives[p].Kind == PrimitiveKind.Sphere) spheres++;
-            packetsNeeded += Packets(node.Count - spheres) + Packets(spheres);
+            linesNeeded += (Packets(node.Count - spheres) + Packets(spheres)) * (sizeof(PrimitivePacket) / 64);
         }
         if (Primitives.Length > 0) PlanCollapse();
         wideNodes = Allocate<byte>((Primitives.Length > 0 ? CountWide(0) : 1) * NodeBytes, out wideMemory);
-        packets = Allocate<PrimitivePacket>(packetsNeeded, out packetMemory);
+        leaves = Allocate<byte>((int)Math.Min(linesNeeded * 64, int.MaxValue), out leafMemory);
         if (Primitives.Length > 0) AddWide(0);
         collapseCost = [];
         collapseSplit = collapseOwnSplit = [];
@@ -217,7 +230,7 @@ internal sealed unsafe partial class Bvh
             int o = W * n;
             if (node.IsLeaf)
             {
-                float leafCost = IntersectionCost * Packets(node.Count) * area;
+                float leafCost = IntersectionCost * LeafTests(node.Count, IsIndexed(n)) * area;
                 for (int k = 0; k < W; k++)
                 {
                     collapseCost[o + k] = leafCost;
@@ -335,7 +348,7 @@ internal sealed unsafe partial class Bvh
         {
             if (Nodes[open[i]].IsLeaf)
             {
-                children[i] = ~AddPackets(in Nodes[open[i]]);
+                children[i] = ~(IsIndexed(open[i]) ? AddIndexedLeaf(in Nodes[open[i]]) : AddPackets(in Nodes[open[i]]));
                 *leafMask |= 1u << i;
             }
             else children[i] = AddWide(open[i]);
@@ -346,11 +359,11 @@ internal sealed unsafe partial class Bvh
 
     /// <summary>
     /// Turns a binary leaf into packets of eight, flat primitives first and spheres after them (reordering
-    /// the leaf's primitives so), and returns the first packet.
+    /// the leaf's primitives so), and returns the code of the first packet (its line, times 2).
     /// </summary>
     private int AddPackets(in BvhNode leaf)
     {
-        int first = packetCount, end = leaf.LeftFirst + leaf.Count;
+        int first = leafLines, end = leaf.LeftFirst + leaf.Count;
         // Spheres to the end of the leaf, keeping each kind's order.
         int flat = leaf.LeftFirst;
         for (int i = leaf.LeftFirst; i < end; i++)
@@ -393,10 +406,12 @@ internal sealed unsafe partial class Bvh
                 (lanes[6 * W + lane], lanes[7 * W + lane], lanes[8 * W + lane]) = (p.E2.X, p.E2.Y, p.E2.Z);
             }
             if (stop < end) packet.Flags |= PrimitivePacket.MoreFollows;
-            packets[packetCount++] = packet;
+            *(PrimitivePacket*)(leaves + (long)leafLines * 64) = packet;
+            leafLines += sizeof(PrimitivePacket) / 64;
+            packetCount++;
             start = stop;
         }
-        return first;
+        return 2 * first;
     }
 
     /// <summary>
@@ -487,13 +502,13 @@ internal sealed unsafe partial class Bvh
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     private bool IntersectTree<TNode>(ref Ray ray) where TNode : IWideNode
     {
-        if (packetCount == 0) return false;
+        if (leafLines == 0) return false;
         var lanes = new RayLanes(ray.O, ray.D);
         // Raw stacks: their depth is bounded by WideStackSize (see there), and the loop indexes them often.
         int* stack = stackalloc int[WideStackSize<TNode>()];
         float* stackNear = stackalloc float[WideStackSize<TNode>()];
         float* laneNear = stackalloc float[TNode.Width];
-        byte* nodes = wideNodes;
+        byte* nodes = wideNodes, leafBase = leaves;
         // The boxes and packets are tested against the ray's own length, not against the nearest hit so far:
         // then a node's tests need not wait for the tests of the leaves before it, and the processor overlaps
         // them. The nearest hit still prunes, through the stack (and best keeps only nearer hits). Two hits at
@@ -508,14 +523,17 @@ internal sealed unsafe partial class Bvh
             uint mask = TNode.IntersectBoxes(node, in lanes, tMax, laneNear);
             int* children = (int*)(node + 24 * TNode.Width);
             uint leafMask = *(uint*)(children + TNode.Width);
-            uint leaves = mask & leafMask;
-            if (leaves != 0)
+            uint entered = mask & leafMask;
+            if (entered != 0)
             {
                 do
                 {
-                    IntersectLeaf(packets + ~children[BitOperations.TrailingZeroCount(leaves)], in lanes, ref best);
-                    leaves &= leaves - 1;
-                } while (leaves != 0);
+                    int leaf = ~children[BitOperations.TrailingZeroCount(entered)];
+                    byte* at = leafBase + (nint)(leaf >> 1) * 64;
+                    if ((leaf & 1) != 0) IntersectIndexedLeaf((IndexedLeaf*)at, in lanes, ref best);
+                    else IntersectLeaf((PrimitivePacket*)at, in lanes, ref best);
+                    entered &= entered - 1;
+                } while (entered != 0);
                 tBest = best.Nearest().ToScalar();
             }
             mask &= ~leafMask;
@@ -652,7 +670,7 @@ internal sealed unsafe partial class Bvh
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     private bool IsOccludedInTree<TNode>(Vector3 O, Vector3 D, float tMax) where TNode : IWideNode
     {
-        if (packetCount == 0) return false;
+        if (leafLines == 0) return false;
         var lanes = new RayLanes(O, D);
         int* stack = stackalloc int[WideStackSize<TNode>()];
         float* laneNear = stackalloc float[TNode.Width];
@@ -664,8 +682,12 @@ internal sealed unsafe partial class Bvh
             uint mask = TNode.IntersectBoxes(node, in lanes, tMax, laneNear);
             int* children = (int*)(node + 24 * TNode.Width);
             uint leafMask = *(uint*)(children + TNode.Width);
-            for (uint leaves = mask & leafMask; leaves != 0; leaves &= leaves - 1)
-                if (OccludesLeaf(packets + ~children[BitOperations.TrailingZeroCount(leaves)], in lanes, tMax)) return true;
+            for (uint entered = mask & leafMask; entered != 0; entered &= entered - 1)
+            {
+                int leaf = ~children[BitOperations.TrailingZeroCount(entered)];
+                byte* at = leaves + (nint)(leaf >> 1) * 64;
+                if ((leaf & 1) != 0 ? OccludesIndexedLeaf((IndexedLeaf*)at, in lanes, tMax) : OccludesLeaf((PrimitivePacket*)at, in lanes, tMax)) return true;
+            }
             for (mask &= ~leafMask; mask != 0; mask &= mask - 1)
                 stack[sp++] = children[BitOperations.TrailingZeroCount(mask)];
             if (sp == 0) return false;

@@ -258,6 +258,106 @@ public class TraversalTests
         Assert.True(hits > 19_000, $"only {hits} of 20,000 rays aimed at the grid hit it");
     }
 
+    /// <summary>Node width and whether leaves may be indexed.</summary>
+    public static TheoryData<int, bool> Layouts => new() { { 8, false }, { 16, false }, { 8, true }, { 16, true } };
+
+    /// <summary>
+    /// Meshes (triangles sharing corners, which the BVH stores as <see cref="IndexedLeaf"/>s where AVX-512 allows):
+    /// bumpy grids, with rays from above, below and inside the bumps. An indexed leaf forms each triangle's edges
+    /// from its corners and must compute exactly what <see cref="Primitive.Intersect"/> computes from the stored
+    /// edges: the same hits, and for the same triangle the same distance and u, v to the bit.
+    /// </summary>
+    [Theory]
+    [MemberData(nameof(Layouts))]
+    public void MeshesMatchBruteForceToTheBit(int nodeWidth, bool indexed)
+    {
+        if (indexed && !IndexedLeaf.IsSupported) Assert.Skip("indexed leaves need AVX-512");
+        for (int seed = 1; seed <= 3; seed++)
+        {
+            var rng = new Rng((ulong)(500 + seed));
+            Primitive[] mesh = BumpyGrid(ref rng, 24 + 8 * seed, new Vector3(rng.RandomFloat(), -0.5f, rng.RandomFloat()) * (seed == 3 ? 1000f : 1f));
+            var bvh = new Bvh(mesh, nodeWidth, indexed);
+            Assert.True(indexed ? bvh.IndexedLeafCount > 0 && bvh.IndexedLeafCount * IndexedLeaf.Width > mesh.Length / 4 : bvh.IndexedLeafCount == 0,
+                $"seed {seed}: {bvh.IndexedLeafCount} indexed leaves and {bvh.PacketCount} packets for {mesh.Length} triangles");
+            mesh[0].Bounds(out Vector3 corner, out _);
+            int hits = 0;
+            for (int r = 0; r < 3000; r++)
+            {
+                Vector3 o = corner + new Vector3(rng.RandomFloat(), 1.6f * rng.RandomFloat() - 0.8f, rng.RandomFloat());
+                var ray = new Ray(o, RTTools.UniformSphere(ref rng));
+                Ray expected = ray;
+                BruteForceNearest(bvh.Primitives, ref expected);
+                Assert.True(bvh.Intersect(ref ray) == (expected.primIdx >= 0), $"seed {seed} ray {r}: hit differs from brute force (at {expected.t})");
+                Assert.True(bvh.IsOccluded(ray.O, ray.D, Ray.NoLimit) == (expected.primIdx >= 0), $"seed {seed} ray {r}: occlusion differs from brute force");
+                if (expected.primIdx < 0) continue;
+                hits++;
+                Assert.True(ray.t == expected.t, $"seed {seed} ray {r}: BVH t {ray.t} (primitive {ray.primIdx}), brute force t {expected.t} (primitive {expected.primIdx})");
+                // A different triangle only on a tie (a shared edge): it must be hit at that very distance, with the u, v reported.
+                bvh.Primitives[ray.primIdx].Intersect(in ray.O, in ray.D, Ray.NoLimit, out float u, out float v);
+                Assert.True(bvh.Primitives[ray.primIdx].Intersect(in ray.O, in ray.D, Ray.NoLimit, out _, out _) == ray.t && ray.u == u && ray.v == v,
+                    $"seed {seed} ray {r}: BVH reports primitive {ray.primIdx} at {ray.t} ({ray.u}, {ray.v}), which is hit at {bvh.Primitives[ray.primIdx].Intersect(in ray.O, in ray.D, Ray.NoLimit, out _, out _)} ({u}, {v})");
+            }
+            // About a quarter of the rays meet the grid (760 for seed 1): enough to test every kind of leaf.
+            Assert.True(hits > 500, $"seed {seed}: only {hits} of 3,000 rays hit the mesh");
+        }
+    }
+
+    /// <summary>
+    /// A mesh far from the origin, whose triangles' edges do not all come back to the bit from their corners
+    /// ((A + E1) - A rounds differently from E1): those triangles must stay in packets, which read the stored
+    /// edges, or the BVH would test slightly different triangles than the brute force (seen as different bits).
+    /// </summary>
+    [Fact]
+    public void Triangles_whose_corners_do_not_give_their_edges_back_stay_in_packets()
+    {
+        if (!IndexedLeaf.IsSupported) Assert.Skip("indexed leaves need AVX-512");
+        var rng = new Rng(808UL);
+        var soup = new List<Primitive>();
+        int roundTripping = 0;
+        for (int i = 0; i < 600; i++)
+        {
+            // Corners at about 1000, where a float's step is 6e-5: edges of arbitrary floats rarely survive A + E1 - A.
+            Vector3 a = new Vector3(1000f) + RandomPoint(ref rng);
+            Vector3 e1 = 0.2f * (RandomPoint(ref rng) - new Vector3(0.5f)), e2 = 0.2f * (RandomPoint(ref rng) - new Vector3(0.5f));
+            var p = new Primitive { A = a, E1 = e1, E2 = e2, Kind = PrimitiveKind.Triangle };
+            if (IndexedLeaf.Corners(in p, out _, out _)) roundTripping++;
+            soup.Add(p);
+        }
+        Assert.True(roundTripping < soup.Count / 2, $"{roundTripping} of {soup.Count} triangles give their edges back: the test would not test much");
+        var bvh = new Bvh(soup.ToArray(), WideNode16.Width, indexedLeaves: true);
+        int hits = 0;
+        for (int r = 0; r < 4000; r++)
+        {
+            var ray = new Ray(new Vector3(1000f) + 2f * RandomPoint(ref rng) - new Vector3(0.5f), RTTools.UniformSphere(ref rng));
+            Ray expected = ray;
+            BruteForceNearest(bvh.Primitives, ref expected);
+            Assert.True(bvh.Intersect(ref ray) == (expected.primIdx >= 0), $"ray {r}: hit differs from brute force (at {expected.t})");
+            if (expected.primIdx < 0) continue;
+            hits++;
+            Assert.True(ray.t == expected.t, $"ray {r}: BVH t {ray.t} (primitive {ray.primIdx}), brute force t {expected.t} (primitive {expected.primIdx})");
+        }
+        // 404 of the 4,000 rays hit the thin cloud of triangles.
+        Assert.True(hits > 250, $"only {hits} hits");
+    }
+
+    /// <summary>An n by n grid of unit size at <paramref name="at"/>, two triangles a cell, its corners shared and raised by random bumps of up to a quarter.</summary>
+    private static Primitive[] BumpyGrid(ref Rng rng, int n, Vector3 at)
+    {
+        var height = new float[(n + 1) * (n + 1)];
+        for (int i = 0; i < height.Length; i++) height[i] = 0.25f * rng.RandomFloat();
+        Vector3 Corner(int i, int j) => at + new Vector3(i / (float)n, height[i * (n + 1) + j], j / (float)n);
+        var mesh = new List<Primitive>();
+        for (int i = 0; i < n; i++)
+        {
+            for (int j = 0; j < n; j++)
+            {
+                mesh.Add(Primitive.Triangle(Corner(i, j), Corner(i + 1, j), Corner(i + 1, j + 1)));
+                mesh.Add(Primitive.Triangle(Corner(i, j), Corner(i + 1, j + 1), Corner(i, j + 1)));
+            }
+        }
+        return mesh.ToArray();
+    }
+
     /// <summary>A ray whose length is NaN (a kernel's bug) hits nothing, rather than throwing from inside the traversal.</summary>
     [Theory]
     [MemberData(nameof(Widths))]
