@@ -32,7 +32,7 @@ internal sealed unsafe partial class Bvh
     internal BvhNode[] Nodes;
     internal int NodeCount;
     /// <summary>Per binary node: true for a leaf stored as an <see cref="IndexedLeaf"/> (see <see cref="IsIndexable"/>).</summary>
-    internal bool[] Indexed = [];
+    private bool[] indexedLeaf = [];
     /// <summary>The primitives in leaf order.</summary>
     internal readonly Primitive[] Primitives;
     /// <summary>For each leaf-ordered primitive, its index in the input.</summary>
@@ -71,7 +71,7 @@ internal sealed unsafe partial class Bvh
         // Nodes past NodeCount are never read.
         Nodes = GC.AllocateUninitializedArray<BvhNode>(Math.Max(1, 2 * n - 1));
         NodeCount = 1;
-        Indexed = useIndexed ? new bool[Nodes.Length] : [];
+        indexedLeaf = useIndexed ? new bool[Nodes.Length] : [];
         source = useIndexed ? primitives.ToArray() : [];
         Nodes[0] = new BvhNode { LeftFirst = 0, Count = n };
         UpdateBounds(0, out Vector128<float> centroidMin, out Vector128<float> centroidMax);
@@ -84,7 +84,7 @@ internal sealed unsafe partial class Bvh
         // from the 2n - 1 reserved to those made.
         boxMin = boxMax = [];
         Array.Resize(ref Nodes, Math.Max(1, NodeCount));
-        if (useIndexed) Array.Resize(ref Indexed, Nodes.Length);
+        if (useIndexed) Array.Resize(ref indexedLeaf, Nodes.Length);
     }
 
     public int Depth { get; private set; }
@@ -117,7 +117,7 @@ internal sealed unsafe partial class Bvh
         Depth = Math.Max(Depth, depth);
         ref BvhNode node = ref Nodes[nodeIndex];
         indexable = useIndexed && node.Count <= IndexedLeaf.Width && (indexable || IsIndexable(node.LeftFirst, node.Count));
-        if (useIndexed) Indexed[nodeIndex] = indexable;
+        if (useIndexed) indexedLeaf[nodeIndex] = indexable;
         if (node.Count <= 1 || depth >= StackSize - 2) return;
         float leafCost = IntersectionCost * LeafTests(node.Count, indexable);
         Split split = FindBestSplit(in node, centroidMin, centroidMax, indexable);
@@ -149,7 +149,7 @@ internal sealed unsafe partial class Bvh
         int left = NodeCount;
         if (leftCount == 0 || leftCount == node.Count)
         {
-            if (node.Count <= MaxLeafSize) return;
+            if (node.Count <= MaxLeafSize || indexable) return;
             leftCount = node.Count / 2; // Cannot happen with consistent bins; split the list in half rather than loop.
             NodeCount += 2;
             Nodes[left] = new BvhNode { LeftFirst = first, Count = leftCount };
@@ -165,7 +165,7 @@ internal sealed unsafe partial class Bvh
         }
         node.LeftFirst = left;
         node.Count = 0;
-        if (useIndexed) Indexed[nodeIndex] = false;
+        if (useIndexed) indexedLeaf[nodeIndex] = false;
         Subdivide(left, depth + 1, leftCMin, leftCMax, indexable);
         Subdivide(left + 1, depth + 1, rightCMin, rightCMax, indexable);
     }

@@ -194,8 +194,8 @@ internal sealed unsafe partial class Bvh
             linesNeeded += (Packets(node.Count - spheres) + Packets(spheres)) * (sizeof(PrimitivePacket) / 64);
         }
         if (Primitives.Length > 0) PlanCollapse();
-        wideNodes = Allocate<byte>((Primitives.Length > 0 ? CountWide(0) : 1) * NodeBytes, out wideMemory);
-        leaves = Allocate<byte>((int)Math.Min(linesNeeded * 64, int.MaxValue), out leafMemory);
+        wideNodes = Allocate((long)(Primitives.Length > 0 ? CountWide(0) : 1) * NodeBytes, "wide nodes", out wideMemory);
+        leaves = Allocate(linesNeeded * 64, "leaves", out leafMemory);
         if (Primitives.Length > 0) AddWide(0);
         collapseCost = [];
         collapseSplit = collapseOwnSplit = [];
@@ -311,16 +311,16 @@ internal sealed unsafe partial class Bvh
         CollectSlots(Nodes[n].LeftFirst + 1, k - how, slots, ref count);
     }
 
-    /// <summary>Pinned memory for <paramref name="count"/> items, aligned to 128 bytes.</summary>
-    private static T* Allocate<T>(int count, out byte[] memory) where T : unmanaged
+    /// <summary>Pinned memory of <paramref name="size"/> bytes for the tree's <paramref name="what"/>, aligned to 128 bytes.</summary>
+    private static byte* Allocate(long size, string what, out byte[] memory)
     {
         const int Alignment = 128;
-        long bytes = (long)count * sizeof(T) + Alignment;
+        long bytes = size + Alignment;
         if (bytes > Array.MaxLength)
-            throw new InvalidOperationException($"the scene is too large for one BVH: {count:N0} {typeof(T).Name}s would take {bytes / (1L << 30)} GiB, more than an array may hold");
+            throw new InvalidOperationException($"the scene is too large for one BVH: its {what} would take {bytes / (1L << 30)} GiB, more than an array may hold");
         memory = GC.AllocateUninitializedArray<byte>((int)bytes, pinned: true);
         nuint start = (nuint)Unsafe.AsPointer(ref MemoryMarshal.GetArrayDataReference(memory));
-        return (T*)((start + Alignment - 1) & ~(nuint)(Alignment - 1));
+        return (byte*)((start + Alignment - 1) & ~(nuint)(Alignment - 1));
     }
 
     private int AddWide(int binaryIndex)

@@ -62,7 +62,7 @@ internal struct IndexedLeaf
 internal sealed unsafe partial class Bvh
 {
     /// <summary>Whether binary node <paramref name="n"/> is a leaf stored as an <see cref="IndexedLeaf"/>.</summary>
-    private bool IsIndexed(int n) => useIndexed && Indexed[n];
+    private bool IsIndexed(int n) => useIndexed && indexedLeaf[n];
 
     /// <summary>Writes a leaf that <see cref="IsIndexable"/> accepted as one <see cref="IndexedLeaf"/>; returns its code (its line, times 2, plus 1).</summary>
     private int AddIndexedLeaf(in BvhNode node)
@@ -77,9 +77,10 @@ internal sealed unsafe partial class Bvh
         {
             ref Primitive p = ref Primitives[node.LeftFirst + lane];
             IndexedLeaf.Corners(in p, out Vector3 b, out Vector3 c);
-            slots[lane] = (byte)IndexedLeaf.Slot(corners, ref used, p.A);
-            slots[IndexedLeaf.Width + lane] = (byte)IndexedLeaf.Slot(corners, ref used, b);
-            slots[2 * IndexedLeaf.Width + lane] = (byte)IndexedLeaf.Slot(corners, ref used, c);
+            // IsIndexable has counted these corners: each finds a slot.
+            slots[lane] = checked((byte)IndexedLeaf.Slot(corners, ref used, p.A));
+            slots[IndexedLeaf.Width + lane] = checked((byte)IndexedLeaf.Slot(corners, ref used, b));
+            slots[2 * IndexedLeaf.Width + lane] = checked((byte)IndexedLeaf.Slot(corners, ref used, c));
         }
         float* xyz = (float*)&leaf;
         for (int i = 0; i < used; i++)
