@@ -17,7 +17,7 @@ internal struct BvhNode
 
 /// <summary>
 /// A bounding volume hierarchy over primitives, built top-down with the surface area heuristic
-/// evaluated over binned centroids, pricing a leaf by the eight-lane packets it fills. The binary tree
+/// evaluated over binned centroids, pricing a leaf by the SIMD tests it takes (<see cref="LeafTests"/>). The binary tree
 /// built here is then collapsed into a tree of 8 or 16 children per node for traversal (BvhTraversal.cs).
 /// </summary>
 internal sealed unsafe partial class Bvh
@@ -48,7 +48,7 @@ internal sealed unsafe partial class Bvh
     /// <param name="nodeWidth">Children per wide node, 8 or 16; 0 for the width that traverses these fastest here (<see cref="DefaultNodeWidth"/>).</param>
     /// <param name="indexedLeaves">
     /// Whether leaves of a mesh's triangles may be stored as <see cref="IndexedLeaf"/>s (16 triangles on their
-    /// shared corners); null where the processor has AVX-512, which their test needs.
+    /// shared corners); null for wherever their test can run (<see cref="IndexedLeaf.IsSupported"/>).
     /// </param>
     public Bvh(ReadOnlySpan<Primitive> primitives, int nodeWidth = 0, bool? indexedLeaves = null)
     {
@@ -56,7 +56,7 @@ internal sealed unsafe partial class Bvh
         if (nodeWidth != WideNode8.Width && nodeWidth != WideNode16.Width) throw new ArgumentOutOfRangeException(nameof(nodeWidth), nodeWidth, "a wide node has 8 or 16 children");
         NodeWidth = nodeWidth;
         useIndexed = indexedLeaves ?? IndexedLeaf.IsSupported;
-        if (useIndexed && !IndexedLeaf.IsSupported) throw new PlatformNotSupportedException("indexed leaves need AVX-512");
+        if (useIndexed && !IndexedLeaf.IsSupported) throw new PlatformNotSupportedException("indexed leaves need AVX-512F with .NET's 512-bit vectors enabled");
         int n = primitives.Length;
         Order = new int[n];
         boxMin = GC.AllocateUninitializedArray<Vector128<float>>(n);
@@ -226,8 +226,8 @@ internal sealed unsafe partial class Bvh
 
     /// <summary>
     /// Bins the node's centroids along all three axes in one pass, then sweeps each axis's bins from both ends to
-    /// price every split plane by the surface area heuristic: traversal cost plus each side's packet count
-    /// (<see cref="Packets"/>) times its area relative to the parent's.
+    /// price every split plane by the surface area heuristic: traversal cost plus each side's leaf tests
+    /// (<see cref="LeafTests"/>) times its area relative to the parent's.
     /// </summary>
     private Split FindBestSplit(in BvhNode node, Vector128<float> centroidMin, Vector128<float> centroidMax, bool indexable)
     {

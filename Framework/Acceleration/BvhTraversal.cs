@@ -11,10 +11,10 @@ namespace PathTracing.Acceleration;
 /// MinZ, MaxX, MaxY, MaxZ, one lane per child, so one slab test covers all W boxes), W children, then two
 /// masks. A child is a wide node's index (&gt;= 0), or for a leaf (&lt; 0) the bitwise complement of its code:
 /// its first 64-byte line among the leaves, times 2, plus 1 for an <see cref="IndexedLeaf"/> (0 for a run of
-/// <see cref="PrimitivePacket"/>s). An unused lane's box is +infinity on every side, which
-/// no ray enters, so its child is never read. The leaf mask has a bit per lane whose child is a leaf, so a ray
-/// tests the leaves it enters at once and stacks only inner nodes; the child mask a bit per lane that holds a
-/// child, so a ray with a NaN in it enters no unused lane, whatever its boxes say.
+/// <see cref="PrimitivePacket"/>s). An unused lane's box is +infinity on every side, which a ray of finite length
+/// never enters. The leaf mask has a bit per lane whose child is a leaf, so a ray tests the leaves it enters at
+/// once and stacks only inner nodes; the child mask a bit per lane that holds a child, so that a ray of infinite
+/// length (which meets the +infinity planes at infinity, inside its reach) or with a NaN in it enters no unused lane.
 /// </summary>
 internal unsafe interface IWideNode
 {
@@ -172,12 +172,13 @@ internal sealed unsafe partial class Bvh
     /// Collapses the binary tree into wide nodes of up to <see cref="NodeWidth"/> children, choosing for each
     /// binary node which of its descendants become the wide node's children by the surface area heuristic (see
     /// <see cref="PlanCollapse"/>). A ray then tests 8 or 16 boxes with one slab test instead of two with two.
-    /// Each binary leaf becomes one packet (or a run of them), laid out in the order the collapse meets them.
+    /// Each binary leaf becomes an <see cref="IndexedLeaf"/> or one packet (or a run of them), laid out in the order
+    /// the collapse meets them.
     /// </summary>
     private void BuildWide()
     {
-        // Sized exactly before they are filled: the wide nodes by the collapse plan, and the packets at one per
-        // eight flat primitives and one per eight spheres of each leaf.
+        // Sized exactly before they are filled: the wide nodes by the collapse plan, and the leaves at four lines
+        // per indexed leaf and five per packet, one packet per eight flat primitives and one per eight spheres.
         long linesNeeded = 0;
         for (int i = 0; i < NodeCount; i++)
         {
@@ -212,15 +213,18 @@ internal sealed unsafe partial class Bvh
     /// The surface area heuristic's best collapse, by dynamic programming from the leaves up (after Ylitie,
     /// Karras and Laine, "Efficient incoherent ray traversal on GPUs through compressed wide BVHs", 2017,
     /// without their re-splitting of leaves). A child slot is a leaf, tested when the ray enters its box
-    /// (cost: its packets times <see cref="IntersectionCost"/>, times its box's area), or a wide node, whose own
+    /// (cost: its tests, <see cref="LeafTests"/>, times <see cref="IntersectionCost"/>, times its box's area), or a wide node, whose own
     /// box test costs <see cref="TraversalCost"/> times its area plus the best use of its W slots. Opening
     /// the largest child first, as before, left half the slots empty near the leaves: twice the nodes.
     /// </summary>
     private void PlanCollapse()
     {
         int W = NodeWidth;
-        collapseCost = GC.AllocateUninitializedArray<float>(W * NodeCount);
-        collapseSplit = GC.AllocateUninitializedArray<sbyte>(W * NodeCount);
+        long planSize = (long)W * NodeCount;
+        if (planSize > Array.MaxLength)
+            throw new InvalidOperationException($"the scene is too large for one BVH: collapsing its {NodeCount:N0} nodes would need {planSize:N0} entries, more than an array may hold");
+        collapseCost = GC.AllocateUninitializedArray<float>((int)planSize);
+        collapseSplit = GC.AllocateUninitializedArray<sbyte>((int)planSize);
         collapseOwnSplit = GC.AllocateUninitializedArray<sbyte>(NodeCount);
         // Children are made after their parents, so from the last node back every child is planned first.
         for (int n = NodeCount - 1; n >= 0; n--)
@@ -415,7 +419,8 @@ internal sealed unsafe partial class Bvh
     }
 
     /// <summary>
-    /// A ray's origin, direction and inverse direction broadcast to eight lanes: a node's eight boxes, a packet's eight primitives.
+    /// A ray's origin, direction and inverse direction broadcast to eight lanes: a node's eight boxes, a packet's
+    /// eight primitives (the 16-lane tests widen them where they use them).
     /// </summary>
     internal readonly struct RayLanes
     {
@@ -515,7 +520,9 @@ internal sealed unsafe partial class Bvh
         // exactly the same distance (a shared edge, coincident faces) both stay, and the lowest lane wins.
         float tMax = ray.t;
         var best = new Hit(tMax);
-        float tBest = tMax;
+        // The nearest hit so far, made larger by the rounding a node's entry distance and a hit's distance may
+        // differ by (see PruneMargin): a node is skipped only when it is entered beyond that.
+        float tBest = tMax * PruneMargin;
         int sp = 0, code = 0;
         while (true)
         {
@@ -534,7 +541,7 @@ internal sealed unsafe partial class Bvh
                     else IntersectLeaf((PrimitivePacket*)at, in lanes, ref best);
                     entered &= entered - 1;
                 } while (entered != 0);
-                tBest = best.Nearest().ToScalar();
+                tBest = best.Nearest().ToScalar() * PruneMargin;
             }
             mask &= ~leafMask;
             if (mask != 0)
@@ -584,8 +591,17 @@ internal sealed unsafe partial class Bvh
     }
 
     /// <summary>
+    /// How much later than the nearest hit so far a node's entry must be for the node to be skipped, as a factor:
+    /// 1 + 8 float steps. The entry is (p - O) / D rounded, the hit's distance Moeller-Trumbore's rounded t, and a
+    /// triangle on a box's face (at a shared corner, on an edge) can come out a step or two before its box's
+    /// computed entry. Skipping such a box on the unwidened distance lost hits nearer by a step or two than the one
+    /// reported (TraversalTests' grid with signed zeros shows it).
+    /// </summary>
+    private const float PruneMargin = 1.000001f;
+
+    /// <summary>
     /// The nearest hit found so far, lane by lane: lane i holds the nearest of the primitives tested in lane
-    /// i of a packet (distance, u, v, leaf-order index; -1 while none).
+    /// i of a packet, or in lanes i and i + 8 of an indexed leaf (distance, u, v, leaf-order index; -1 while none).
     /// </summary>
     private struct Hit(float tMax)
     {

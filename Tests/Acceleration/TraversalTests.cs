@@ -22,26 +22,27 @@ public class TraversalTests
     /// <summary>Both node widths the BVH builds (<see cref="WideNode8"/>, <see cref="WideNode16"/>), whichever this processor would choose.</summary>
     public static TheoryData<int> Widths => new() { WideNode8.Width, WideNode16.Width };
 
-    /// <summary>Seed, number of primitives, node width.</summary>
-    public static TheoryData<int, int, int> Soups
+    /// <summary>Seed, number of primitives, node width, and whether leaves may be indexed (a soup's leaves of five triangles or fewer can be).</summary>
+    public static TheoryData<int, int, int, bool> Soups
     {
         get
         {
-            var soups = new TheoryData<int, int, int>();
-            foreach (int width in new[] { WideNode8.Width, WideNode16.Width })
+            var soups = new TheoryData<int, int, int, bool>();
+            foreach ((int width, bool indexed) in new[] { (8, false), (16, false), (8, true), (16, true) })
                 foreach ((int seed, int count) in new[] { (1, 1), (2, 3), (3, 5), (4, 17), (5, 64), (6, 300), (7, 2000) })
-                    soups.Add(seed, count, width);
+                    soups.Add(seed, count, width, indexed);
             return soups;
         }
     }
 
     [Theory]
     [MemberData(nameof(Soups))]
-    public void NearestHitMatchesBruteForce(int seed, int primitiveCount, int nodeWidth)
+    public void NearestHitMatchesBruteForce(int seed, int primitiveCount, int nodeWidth, bool indexed)
     {
+        if (indexed && !IndexedLeaf.IsSupported) Assert.Skip("indexed leaves need AVX-512");
         var rng = new Rng((ulong)seed);
         Primitive[] soup = RandomSoup(ref rng, primitiveCount);
-        var bvh = new Bvh(soup, nodeWidth);
+        var bvh = new Bvh(soup, nodeWidth, indexed);
         int rays = RayCount(primitiveCount), hits = 0;
         for (int r = 0; r < rays; r++)
         {
@@ -75,11 +76,12 @@ public class TraversalTests
 
     [Theory]
     [MemberData(nameof(Soups))]
-    public void IsOccludedMatchesBruteForce(int seed, int primitiveCount, int nodeWidth)
+    public void IsOccludedMatchesBruteForce(int seed, int primitiveCount, int nodeWidth, bool indexed)
     {
+        if (indexed && !IndexedLeaf.IsSupported) Assert.Skip("indexed leaves need AVX-512");
         var rng = new Rng((ulong)seed + 1000);
         Primitive[] soup = RandomSoup(ref rng, primitiveCount);
-        var bvh = new Bvh(soup, nodeWidth);
+        var bvh = new Bvh(soup, nodeWidth, indexed);
         int rays = RayCount(primitiveCount), occluded = 0, clear = 0;
         for (int r = 0; r < rays; r++)
         {
@@ -263,13 +265,13 @@ public class TraversalTests
 
     /// <summary>
     /// Meshes (triangles sharing corners, which the BVH stores as <see cref="IndexedLeaf"/>s where AVX-512 allows):
-    /// bumpy grids, with rays from above, below and inside the bumps. An indexed leaf forms each triangle's edges
-    /// from its corners and must compute exactly what <see cref="Primitive.Intersect"/> computes from the stored
-    /// edges: the same hits, and for the same triangle the same distance and u, v to the bit.
+    /// bumpy grids, with rays from above, below and inside the bumps, and shadow rays of every length. An indexed
+    /// leaf forms each triangle's edges from its corners and must compute exactly what <see cref="Primitive.Intersect"/>
+    /// computes from the stored edges: the same hits, and for the same triangle the same distance and u, v.
     /// </summary>
     [Theory]
     [MemberData(nameof(Layouts))]
-    public void MeshesMatchBruteForceToTheBit(int nodeWidth, bool indexed)
+    public void MeshesMatchBruteForceExactly(int nodeWidth, bool indexed)
     {
         if (indexed && !IndexedLeaf.IsSupported) Assert.Skip("indexed leaves need AVX-512");
         for (int seed = 1; seed <= 3; seed++)
@@ -277,29 +279,171 @@ public class TraversalTests
             var rng = new Rng((ulong)(500 + seed));
             Primitive[] mesh = BumpyGrid(ref rng, 24 + 8 * seed, new Vector3(rng.RandomFloat(), -0.5f, rng.RandomFloat()) * (seed == 3 ? 1000f : 1f));
             var bvh = new Bvh(mesh, nodeWidth, indexed);
-            Assert.True(indexed ? bvh.IndexedLeafCount > 0 && bvh.IndexedLeafCount * IndexedLeaf.Width > mesh.Length / 4 : bvh.IndexedLeafCount == 0,
-                $"seed {seed}: {bvh.IndexedLeafCount} indexed leaves and {bvh.PacketCount} packets for {mesh.Length} triangles");
+            AssertIndexed(bvh, indexed, $"seed {seed}");
             mesh[0].Bounds(out Vector3 corner, out _);
-            int hits = 0;
-            for (int r = 0; r < 3000; r++)
+            var rays = new Ray[3000];
+            for (int r = 0; r < rays.Length; r++)
             {
                 Vector3 o = corner + new Vector3(rng.RandomFloat(), 1.6f * rng.RandomFloat() - 0.8f, rng.RandomFloat());
-                var ray = new Ray(o, RTTools.UniformSphere(ref rng));
-                Ray expected = ray;
-                BruteForceNearest(bvh.Primitives, ref expected);
-                Assert.True(bvh.Intersect(ref ray) == (expected.primIdx >= 0), $"seed {seed} ray {r}: hit differs from brute force (at {expected.t})");
-                Assert.True(bvh.IsOccluded(ray.O, ray.D, Ray.NoLimit) == (expected.primIdx >= 0), $"seed {seed} ray {r}: occlusion differs from brute force");
-                if (expected.primIdx < 0) continue;
-                hits++;
-                Assert.True(ray.t == expected.t, $"seed {seed} ray {r}: BVH t {ray.t} (primitive {ray.primIdx}), brute force t {expected.t} (primitive {expected.primIdx})");
-                // A different triangle only on a tie (a shared edge): it must be hit at that very distance, with the u, v reported.
-                bvh.Primitives[ray.primIdx].Intersect(in ray.O, in ray.D, Ray.NoLimit, out float u, out float v);
-                Assert.True(bvh.Primitives[ray.primIdx].Intersect(in ray.O, in ray.D, Ray.NoLimit, out _, out _) == ray.t && ray.u == u && ray.v == v,
-                    $"seed {seed} ray {r}: BVH reports primitive {ray.primIdx} at {ray.t} ({ray.u}, {ray.v}), which is hit at {bvh.Primitives[ray.primIdx].Intersect(in ray.O, in ray.D, Ray.NoLimit, out _, out _)} ({u}, {v})");
+                rays[r] = new Ray(o, RTTools.UniformSphere(ref rng), r % 3 == 0 ? Ray.NoLimit : 1.5f * rng.RandomFloat());
             }
-            // About a quarter of the rays meet the grid (760 for seed 1): enough to test every kind of leaf.
-            Assert.True(hits > 500, $"seed {seed}: only {hits} of 3,000 rays hit the mesh");
+            // About a fifth of the rays meet the grid (more than 600 for each seed): enough to test every kind of leaf.
+            Assert.True(MatchesBruteForceExactly(bvh, rays, $"seed {seed}") > 500, $"seed {seed}: too few rays hit the mesh");
         }
+    }
+
+    /// <summary>
+    /// Closed fans of fifteen triangles (sixteen corners: indexed leaves full to their last lanes) and rays aimed
+    /// at their centres, rims and spokes, where many triangles meet at one point on their boxes' faces: where a box's
+    /// rounded entry can come out later than a triangle in it (see Bvh's PruneMargin; a review found such a fan ray).
+    /// </summary>
+    [Theory]
+    [MemberData(nameof(Layouts))]
+    public void FansMatchBruteForceExactly(int nodeWidth, bool indexed)
+    {
+        if (indexed && !IndexedLeaf.IsSupported) Assert.Skip("indexed leaves need AVX-512");
+        var rng = new Rng(3UL);
+        var fans = new List<Primitive>();
+        var targets = new List<Vector3>();
+        for (int f = 0; f < 120; f++)
+        {
+            Vector3 c = 4 * RandomPoint(ref rng);
+            float radius = 0.05f + 0.1f * rng.RandomFloat();
+            Vector3 axis = Vector3.Normalize(RandomPoint(ref rng) - new Vector3(0.5f));
+            Vector3 t1 = Vector3.Normalize(Vector3.Cross(axis, Vector3.UnitY + 0.1f * Vector3.UnitX)), t2 = Vector3.Cross(axis, t1);
+            var rim = new Vector3[15];
+            for (int k = 0; k < rim.Length; k++)
+            {
+                float angle = 2 * MathF.PI * k / rim.Length;
+                rim[k] = c + radius * (MathF.Cos(angle) * t1 + MathF.Sin(angle) * t2) + 0.02f * rng.RandomFloat() * axis;
+            }
+            Vector3 centre = c + 0.03f * axis;
+            for (int k = 0; k < rim.Length; k++) fans.Add(Primitive.Triangle(centre, rim[k], rim[(k + 1) % rim.Length]));
+            targets.Add(centre);
+            targets.Add(rim[rng.NextInt(rim.Length)]);
+            targets.Add(0.5f * (centre + rim[rng.NextInt(rim.Length)]));
+        }
+        var bvh = new Bvh(fans.ToArray(), nodeWidth, indexed);
+        AssertIndexed(bvh, indexed, "fans");
+        int fanHits = MatchesBruteForceExactly(bvh, RaysAt(targets, 6000, ref rng, 1f), "fans");
+        // 4,945 hit: a ray aimed at a rim corner, lifted off the fan's plane, can pass beside it.
+        Assert.True(fanHits > 4000, $"only {fanHits} of 6,000 rays hit the fans they were aimed at");
+    }
+
+    /// <summary>
+    /// A grid through the origin whose corners mix +0 and -0 (as OBJ exporters write -0.000000), with rays aimed at
+    /// it and rays along the axes in and onto its plane: the two zeros are one corner to an indexed leaf, which must
+    /// still agree with the brute force, and such a mesh must still be stored indexed. Rays aimed at corners of this
+    /// flat grid also meet boxes whose rounded entry is later than the triangles in them: without Bvh's PruneMargin,
+    /// ray 605 reported 0.6999999 where the brute force finds 0.69999987, at every node width.
+    /// </summary>
+    [Theory]
+    [MemberData(nameof(Layouts))]
+    public void MeshesWithSignedZerosMatchBruteForceExactly(int nodeWidth, bool indexed)
+    {
+        if (indexed && !IndexedLeaf.IsSupported) Assert.Skip("indexed leaves need AVX-512");
+        const int N = 12;
+        Vector3 Corner(int i, int j)
+        {
+            float x = (i - N / 2) / (float)N, z = (j - N / 2) / (float)N;
+            if (i == N / 2 && (j & 1) == 1) x = -0f;
+            if (j == N / 2 && (i & 1) == 1) z = -0f;
+            return new(x, (i + j) % 3 == 0 ? -0f : 0f, z);
+        }
+        var grid = new List<Primitive>();
+        var targets = new List<Vector3>();
+        for (int i = 0; i < N; i++)
+        {
+            for (int j = 0; j < N; j++)
+            {
+                grid.Add(Primitive.Triangle(Corner(i, j), Corner(i + 1, j), Corner(i + 1, j + 1)));
+                grid.Add(Primitive.Triangle(Corner(i, j), Corner(i + 1, j + 1), Corner(i, j + 1)));
+                targets.Add(Corner(i, j));
+                targets.Add(0.5f * (Corner(i, j) + Corner(i + 1, j)));
+            }
+        }
+        var bvh = new Bvh(grid.ToArray(), nodeWidth, indexed);
+        AssertIndexed(bvh, indexed, "signed zeros");
+        var rng = new Rng(13UL);
+        var rays = new List<Ray>(RaysAt(targets, 4000, ref rng, 0.7f));
+        for (int k = 0; k < 2000; k++)
+        {
+            Vector3 t = targets[rng.NextInt(targets.Count)];
+            rays.Add(rng.NextInt(4) switch
+            {
+                0 => new Ray(t + Vector3.UnitY, -Vector3.UnitY),
+                1 => new Ray(t - Vector3.UnitY, Vector3.UnitY),
+                2 => new Ray(new Vector3(-2f, 0f, t.Z), Vector3.UnitX),
+                _ => new Ray(new Vector3(t.X, -0f, 2f), -Vector3.UnitZ),
+            });
+        }
+        Assert.True(MatchesBruteForceExactly(bvh, rays, "signed zeros") > 3000, "too few rays hit the grid");
+    }
+
+    /// <summary>
+    /// Rays of infinite length with every direction component positive: they meet an unused lane's +infinity
+    /// planes at infinity, within their reach, and would enter it (and read a child that is not there) but for
+    /// the node's child mask.
+    /// </summary>
+    [Theory]
+    [MemberData(nameof(Layouts))]
+    public void RaysOfInfiniteLengthEnterNoUnusedLane(int nodeWidth, bool indexed)
+    {
+        if (indexed && !IndexedLeaf.IsSupported) Assert.Skip("indexed leaves need AVX-512");
+        var rng = new Rng(21UL);
+        Primitive[] mesh = BumpyGrid(ref rng, 24, Vector3.Zero);
+        var bvh = new Bvh(mesh, nodeWidth, indexed);
+        var rays = new Ray[3000];
+        for (int k = 0; k < rays.Length; k++)
+        {
+            Vector3 d = Vector3.Normalize(new Vector3(0.05f) + RandomPoint(ref rng));
+            rays[k] = new Ray(new Vector3(rng.RandomFloat(), rng.RandomFloat() - 0.5f, rng.RandomFloat()) - 0.5f * d, d, float.PositiveInfinity);
+        }
+        Assert.True(MatchesBruteForceExactly(bvh, rays, "infinite length") > 500, "too few rays hit the grid");
+    }
+
+    /// <summary>The BVH built with indexed leaves holds some (a quarter of the triangles or more), and built without, none.</summary>
+    private static void AssertIndexed(Bvh bvh, bool indexed, string what) =>
+        Assert.True(indexed ? bvh.IndexedLeafCount * IndexedLeaf.Width > bvh.Primitives.Length / 4 : bvh.IndexedLeafCount == 0,
+            $"{what}: {bvh.IndexedLeafCount} indexed leaves and {bvh.PacketCount} packets for {bvh.Primitives.Length} triangles");
+
+    /// <summary>
+    /// Asserts that the nearest hit of each ray is the brute force's to the bit (a different triangle only on a tie:
+    /// one hit at that very distance, with the u, v reported) and that occlusion within the ray's length agrees;
+    /// returns how many rays hit.
+    /// </summary>
+    private static int MatchesBruteForceExactly(Bvh bvh, IEnumerable<Ray> rays, string what)
+    {
+        int hits = 0, r = 0;
+        foreach (Ray traced in rays)
+        {
+            Ray ray = traced, expected = traced;
+            BruteForceNearest(bvh.Primitives, ref expected);
+            bool found = expected.primIdx >= 0;
+            Assert.True(bvh.Intersect(ref ray) == found, $"{what} ray {r}: BVH hit {!found}, brute force {found} (at {expected.t})");
+            Assert.True(bvh.IsOccluded(traced.O, traced.D, traced.t) == found, $"{what} ray {r}: occluded within {traced.t}: BVH {!found}, brute force {found}");
+            r++;
+            if (!found) continue;
+            hits++;
+            Assert.True(ray.t == expected.t, $"{what} ray {r - 1}: BVH t {ray.t} (primitive {ray.primIdx}), brute force t {expected.t} (primitive {expected.primIdx})");
+            float t = bvh.Primitives[ray.primIdx].Intersect(in ray.O, in ray.D, Ray.NoLimit, out float u, out float v);
+            Assert.True(t == ray.t && u == ray.u && v == ray.v,
+                $"{what} ray {r - 1}: BVH reports primitive {ray.primIdx} at {ray.t} ({ray.u}, {ray.v}), which is hit at {t} ({u}, {v})");
+        }
+        return hits;
+    }
+
+    /// <summary>Rays from random points at <paramref name="distance"/> from random targets, aimed at them.</summary>
+    private static IEnumerable<Ray> RaysAt(List<Vector3> targets, int count, ref Rng rng, float distance)
+    {
+        var rays = new Ray[count];
+        for (int r = 0; r < count; r++)
+        {
+            Vector3 target = targets[rng.NextInt(targets.Count)];
+            Vector3 from = target + distance * RTTools.UniformSphere(ref rng);
+            rays[r] = new Ray(from, Vector3.Normalize(target - from));
+        }
+        return rays;
     }
 
     /// <summary>
