@@ -36,7 +36,7 @@ internal unsafe interface IWideNode
     /// no thickness (a wall, a floor mesh) otherwise lets rays aimed at its edges slip between the rounded
     /// entry and exit of one slab and miss hits a loop over its triangles finds.
     /// </remarks>
-    static abstract uint IntersectBoxes(byte* node, in Bvh.RayLanes r, float tMax, float* near);
+    static abstract uint IntersectBoxes(byte* node, in Bvh.RayLanes r, in Bvh.WideRayLanes w, float tMax, float* near);
 
     /// <summary>The exit distance's widening, 1 + 2 gamma(3) rounded up.</summary>
     const float Widening = 1.00000036f;
@@ -48,7 +48,7 @@ internal unsafe struct WideNode8 : IWideNode
     public static int Width => 8;
 
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    public static uint IntersectBoxes(byte* node, in Bvh.RayLanes r, float tMax, float* near)
+    public static uint IntersectBoxes(byte* node, in Bvh.RayLanes r, in Bvh.WideRayLanes w, float tMax, float* near)
     {
         var planes = (Vector256<float>*)node;
         Vector256<float> tx1 = (planes[0] - r.OX) * r.IDX, tx2 = (planes[3] - r.OX) * r.IDX;
@@ -82,11 +82,10 @@ internal unsafe struct WideNode16 : IWideNode
     public const int MinimumPrimitives = 1024;
 
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    public static uint IntersectBoxes(byte* node, in Bvh.RayLanes r, float tMax, float* near)
+    public static uint IntersectBoxes(byte* node, in Bvh.RayLanes r, in Bvh.WideRayLanes w, float tMax, float* near)
     {
         var planes = (Vector512<float>*)node;
-        Vector512<float> ox = Vector512.Create(r.OX, r.OX), oy = Vector512.Create(r.OY, r.OY), oz = Vector512.Create(r.OZ, r.OZ);
-        Vector512<float> idx = Vector512.Create(r.IDX, r.IDX), idy = Vector512.Create(r.IDY, r.IDY), idz = Vector512.Create(r.IDZ, r.IDZ);
+        Vector512<float> ox = w.OX, oy = w.OY, oz = w.OZ, idx = w.IDX, idy = w.IDY, idz = w.IDZ;
         Vector512<float> tx1 = (planes[0] - ox) * idx, tx2 = (planes[3] - ox) * idx;
         Vector512<float> n = Vector512.MinNative(tx1, tx2), f = Vector512.MaxNative(tx1, tx2);
         Vector512<float> ty1 = (planes[1] - oy) * idy, ty2 = (planes[4] - oy) * idy;
@@ -438,6 +437,32 @@ internal sealed unsafe partial class Bvh
     }
 
     /// <summary>
+    /// <see cref="RayLanes"/> in sixteen lanes, for <see cref="WideNode16"/> and <see cref="IndexedLeaf"/>: made once
+    /// per ray, and only for a tree that has either (widened inside each test, the JIT reloaded, widened and
+    /// stored all nine again at every node: 45 instructions a visit, though not on its critical path).
+    /// </summary>
+    internal readonly struct WideRayLanes
+    {
+        public readonly Vector512<float> OX, OY, OZ, DX, DY, DZ, IDX, IDY, IDZ;
+
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        public WideRayLanes(in RayLanes r)
+        {
+            (OX, OY, OZ) = (Vector512.Create(r.OX.ToScalar()), Vector512.Create(r.OY.ToScalar()), Vector512.Create(r.OZ.ToScalar()));
+            (DX, DY, DZ) = (Vector512.Create(r.DX.ToScalar()), Vector512.Create(r.DY.ToScalar()), Vector512.Create(r.DZ.ToScalar()));
+            (IDX, IDY, IDZ) = (Vector512.Create(r.IDX.ToScalar()), Vector512.Create(r.IDY.ToScalar()), Vector512.Create(r.IDZ.ToScalar()));
+        }
+
+        /// <summary>The sixteen lanes where this tree needs them; left unset (never read) where it does not, which costs nothing.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        public static void For<TNode>(Bvh bvh, in RayLanes r, out WideRayLanes w) where TNode : IWideNode
+        {
+            if (TNode.Width == WideNode16.Width || bvh.indexedCount > 0) w = new WideRayLanes(in r);
+            else Unsafe.SkipInit(out w);
+        }
+    }
+
+    /// <summary>
     /// Moeller-Trumbore on a packet's eight lanes at once, with exactly <see cref="Primitive.Intersect"/>'s
     /// arithmetic and comparisons lane by lane (so both give the same bits): each lane's distance if it is hit
     /// in front of the origin, else +infinity. Unused lanes come out +infinity. The ray's length is not tested
@@ -509,6 +534,7 @@ internal sealed unsafe partial class Bvh
     {
         if (leafLines == 0) return false;
         var lanes = new RayLanes(ray.O, ray.D);
+        WideRayLanes.For<TNode>(this, in lanes, out WideRayLanes wide);
         // Raw stacks: their depth is bounded by WideStackSize (see there), and the loop indexes them often.
         int* stack = stackalloc int[WideStackSize<TNode>()];
         float* stackNear = stackalloc float[WideStackSize<TNode>()];
@@ -527,7 +553,7 @@ internal sealed unsafe partial class Bvh
         while (true)
         {
             byte* node = nodes + (nint)code * (32 * TNode.Width);
-            uint mask = TNode.IntersectBoxes(node, in lanes, tMax, laneNear);
+            uint mask = TNode.IntersectBoxes(node, in lanes, in wide, tMax, laneNear);
             int* children = (int*)(node + 24 * TNode.Width);
             uint leafMask = *(uint*)(children + TNode.Width);
             uint entered = mask & leafMask;
@@ -537,7 +563,7 @@ internal sealed unsafe partial class Bvh
                 {
                     int leaf = ~children[BitOperations.TrailingZeroCount(entered)];
                     byte* at = leafBase + (nint)(leaf >> 1) * 64;
-                    if ((leaf & 1) != 0) IntersectIndexedLeaf((IndexedLeaf*)at, in lanes, ref best);
+                    if ((leaf & 1) != 0) IntersectIndexedLeaf((IndexedLeaf*)at, in wide, ref best);
                     else IntersectLeaf((PrimitivePacket*)at, in lanes, ref best);
                     entered &= entered - 1;
                 } while (entered != 0);
@@ -688,6 +714,7 @@ internal sealed unsafe partial class Bvh
     {
         if (leafLines == 0) return false;
         var lanes = new RayLanes(O, D);
+        WideRayLanes.For<TNode>(this, in lanes, out WideRayLanes wide);
         int* stack = stackalloc int[WideStackSize<TNode>()];
         float* laneNear = stackalloc float[TNode.Width];
         byte* nodes = wideNodes;
@@ -695,14 +722,14 @@ internal sealed unsafe partial class Bvh
         while (true)
         {
             byte* node = nodes + (nint)code * (32 * TNode.Width);
-            uint mask = TNode.IntersectBoxes(node, in lanes, tMax, laneNear);
+            uint mask = TNode.IntersectBoxes(node, in lanes, in wide, tMax, laneNear);
             int* children = (int*)(node + 24 * TNode.Width);
             uint leafMask = *(uint*)(children + TNode.Width);
             for (uint entered = mask & leafMask; entered != 0; entered &= entered - 1)
             {
                 int leaf = ~children[BitOperations.TrailingZeroCount(entered)];
                 byte* at = leaves + (nint)(leaf >> 1) * 64;
-                if ((leaf & 1) != 0 ? OccludesIndexedLeaf((IndexedLeaf*)at, in lanes, tMax) : OccludesLeaf((PrimitivePacket*)at, in lanes, tMax)) return true;
+                if ((leaf & 1) != 0 ? OccludesIndexedLeaf((IndexedLeaf*)at, in wide, tMax) : OccludesLeaf((PrimitivePacket*)at, in lanes, tMax)) return true;
             }
             for (mask &= ~leafMask; mask != 0; mask &= mask - 1)
                 stack[sp++] = children[BitOperations.TrailingZeroCount(mask)];

@@ -102,18 +102,18 @@ internal sealed unsafe partial class Bvh
     /// <see cref="IndexedLeaf.Corners"/>).
     /// </summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    private static Vector512<float> IntersectIndexed(IndexedLeaf* leaf, in RayLanes r, out Vector512<float> u, out Vector512<float> v)
+    private static Vector512<float> IntersectIndexed(IndexedLeaf* leaf, in WideRayLanes r, out Vector512<float> u, out Vector512<float> v)
     {
         Vector512<int> ia = Avx512F.ConvertToVector512Int32(leaf->CornerA), ib = Avx512F.ConvertToVector512Int32(leaf->CornerB), ic = Avx512F.ConvertToVector512Int32(leaf->CornerC);
         Vector512<float> x = leaf->X, y = leaf->Y, z = leaf->Z;
         Vector512<float> ax = Avx512F.PermuteVar16x32(x, ia), ay = Avx512F.PermuteVar16x32(y, ia), az = Avx512F.PermuteVar16x32(z, ia);
         Vector512<float> e1x = Avx512F.PermuteVar16x32(x, ib) - ax, e1y = Avx512F.PermuteVar16x32(y, ib) - ay, e1z = Avx512F.PermuteVar16x32(z, ib) - az;
         Vector512<float> e2x = Avx512F.PermuteVar16x32(x, ic) - ax, e2y = Avx512F.PermuteVar16x32(y, ic) - ay, e2z = Avx512F.PermuteVar16x32(z, ic) - az;
-        Vector512<float> dx = Vector512.Create(r.DX, r.DX), dy = Vector512.Create(r.DY, r.DY), dz = Vector512.Create(r.DZ, r.DZ);
+        Vector512<float> dx = r.DX, dy = r.DY, dz = r.DZ;
         Vector512<float> px = dy * e2z - dz * e2y, py = dz * e2x - dx * e2z, pz = dx * e2y - dy * e2x;
         Vector512<float> det = e1x * px + e1y * py + e1z * pz;
         Vector512<float> inv = Vector512<float>.One / det;
-        Vector512<float> tx = Vector512.Create(r.OX, r.OX) - ax, ty = Vector512.Create(r.OY, r.OY) - ay, tz = Vector512.Create(r.OZ, r.OZ) - az;
+        Vector512<float> tx = r.OX - ax, ty = r.OY - ay, tz = r.OZ - az;
         u = (tx * px + ty * py + tz * pz) * inv;
         Vector512<float> qx = ty * e1z - tz * e1y, qy = tz * e1x - tx * e1z, qz = tx * e1y - ty * e1x;
         v = (dx * qx + dy * qy + dz * qz) * inv;
@@ -132,7 +132,7 @@ internal sealed unsafe partial class Bvh
     /// reported is left open, here as between packets: either is a right answer.
     /// </summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    private static void IntersectIndexedLeaf(IndexedLeaf* leaf, in RayLanes lanes, ref Hit best)
+    private static void IntersectIndexedLeaf(IndexedLeaf* leaf, in WideRayLanes lanes, ref Hit best)
     {
         Vector512<float> t = IntersectIndexed(leaf, in lanes, out Vector512<float> u, out Vector512<float> v);
         Vector256<float> tLow = t.GetLower(), tHigh = t.GetUpper();
@@ -148,6 +148,6 @@ internal sealed unsafe partial class Bvh
 
     /// <summary>True when some triangle of the indexed leaf lies on the ray nearer than <paramref name="tMax"/>.</summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    private static bool OccludesIndexedLeaf(IndexedLeaf* leaf, in RayLanes lanes, float tMax) =>
+    private static bool OccludesIndexedLeaf(IndexedLeaf* leaf, in WideRayLanes lanes, float tMax) =>
         Vector512.LessThan(IntersectIndexed(leaf, in lanes, out _, out _), Vector512.Create(tMax)).ExtractMostSignificantBits() != 0;
 }
