@@ -184,7 +184,7 @@ internal sealed unsafe partial class Bvh
     /// <summary>
     /// Whether primitives <paramref name="first"/> .. + <paramref name="count"/> (in build order) fit one
     /// <see cref="IndexedLeaf"/>: all triangles, at most <see cref="IndexedLeaf.Width"/> distinct corners among
-    /// them, and each triangle's edges recovered to the bit from its corners (<c>(A + E1) - A == E1</c>), so that
+    /// them, and each triangle's edges recovered exactly from its corners (<c>(A + E1) - A == E1</c>, as values), so that
     /// the indexed test computes exactly what <see cref="Primitive.Intersect"/> does.
     /// </summary>
     private bool IsIndexable(int first, int count)

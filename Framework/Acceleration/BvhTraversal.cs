@@ -621,7 +621,9 @@ internal sealed unsafe partial class Bvh
     /// 1 + 8 float steps. The entry is (p - O) / D rounded, the hit's distance Moeller-Trumbore's rounded t, and a
     /// triangle on a box's face (at a shared corner, on an edge) can come out a step or two before its box's
     /// computed entry. Skipping such a box on the unwidened distance lost hits nearer by a step or two than the one
-    /// reported (TraversalTests' grid with signed zeros shows it).
+    /// reported (TraversalTests' grid with signed zeros shows it). Not a proven bound: a sliver's t can be off by
+    /// more steps, about its aspect ratio, and then a surface truly nearer than the sliver's computed distance may
+    /// be reported where the loop over all primitives reports the sliver.
     /// </summary>
     private const float PruneMargin = 1.000001f;
 

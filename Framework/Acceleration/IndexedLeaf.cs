@@ -98,7 +98,7 @@ internal sealed unsafe partial class Bvh
 
     /// <summary>
     /// Each of the sixteen lanes' distance (+infinity where missed), with <see cref="IntersectPacket"/>'s
-    /// arithmetic on the edges formed from the corners (the same bits as the stored edges, see
+    /// arithmetic on the edges formed from the corners (the same values as the stored edges, see
     /// <see cref="IndexedLeaf.Corners"/>).
     /// </summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]

@@ -295,7 +295,8 @@ public class TraversalTests
     /// <summary>
     /// Closed fans of fifteen triangles (sixteen corners: indexed leaves full to their last lanes) and rays aimed
     /// at their centres, rims and spokes, where many triangles meet at one point on their boxes' faces: where a box's
-    /// rounded entry can come out later than a triangle in it (see Bvh's PruneMargin; a review found such a fan ray).
+    /// rounded entry can come out later than a triangle in it (see Bvh's PruneMargin: a review found a fan ray it
+    /// needed, with other seeds; of these tests the grid with signed zeros is the one that fails without it).
     /// </summary>
     [Theory]
     [MemberData(nameof(Layouts))]
@@ -408,7 +409,7 @@ public class TraversalTests
             $"{what}: {bvh.IndexedLeafCount} indexed leaves and {bvh.PacketCount} packets for {bvh.Primitives.Length} triangles");
 
     /// <summary>
-    /// Asserts that the nearest hit of each ray is the brute force's to the bit (a different triangle only on a tie:
+    /// Asserts that the nearest hit of each ray is exactly the brute force's (a different triangle only on a tie:
     /// one hit at that very distance, with the u, v reported) and that occlusion within the ray's length agrees;
     /// returns how many rays hit.
     /// </summary>
