@@ -31,7 +31,7 @@ internal sealed unsafe partial class Bvh
 
     internal BvhNode[] Nodes;
     internal int NodeCount;
-    /// <summary>Per binary node: true for a leaf stored as an <see cref="IndexedLeaf"/> (see <see cref="IsIndexable"/>).</summary>
+    /// <summary>Per binary node, while the tree is built: true for a leaf stored as an <see cref="IndexedLeaf"/> (see <see cref="IsIndexable"/>).</summary>
     private bool[] indexedLeaf = [];
     /// <summary>The primitives in leaf order.</summary>
     internal readonly Primitive[] Primitives;
@@ -83,8 +83,8 @@ internal sealed unsafe partial class Bvh
         // Build data only: let it go with the build. The binary nodes are kept for the structural tests, trimmed
         // from the 2n - 1 reserved to those made.
         boxMin = boxMax = [];
+        indexedLeaf = [];
         Array.Resize(ref Nodes, Math.Max(1, NodeCount));
-        if (useIndexed) Array.Resize(ref indexedLeaf, Nodes.Length);
     }
 
     public int Depth { get; private set; }

@@ -40,6 +40,18 @@ internal unsafe interface IWideNode
 
     /// <summary>The exit distance's widening, 1 + 2 gamma(3) rounded up.</summary>
     const float Widening = 1.00000036f;
+
+    /// <summary>Bytes of a node <paramref name="width"/> children wide: six planes of floats, the children, two masks, padded to 32 bytes a child.</summary>
+    static int Bytes(int width) => 32 * width;
+
+    /// <summary>A node's children, after its six planes.</summary>
+    static int* Children(byte* node, int width) => (int*)(node + 24 * width);
+
+    /// <summary>A node's leaf mask, after its children; its child mask follows it.</summary>
+    static uint* LeafMask(byte* node, int width) => (uint*)(Children(node, width) + width);
+
+    /// <summary>A node's child mask, after its leaf mask.</summary>
+    static uint* ChildMask(byte* node, int width) => LeafMask(node, width) + 1;
 }
 
 /// <summary>Eight children per node, 256 bytes (four cache lines): the node for processors without 512-bit vectors.</summary>
@@ -62,7 +74,7 @@ internal unsafe struct WideNode8 : IWideNode
         n = Vector256.MaxNative(n, Vector256<float>.Zero);
         f = Vector256.MinNative(f * Vector256.Create(IWideNode.Widening), Vector256.Create(tMax));
         n.Store(near);
-        return Vector256.LessThanOrEqual(n, f).ExtractMostSignificantBits() & *(uint*)(node + 7 * 32 + 4);
+        return Vector256.LessThanOrEqual(n, f).ExtractMostSignificantBits() & *IWideNode.ChildMask(node, Width);
     }
 }
 
@@ -97,7 +109,7 @@ internal unsafe struct WideNode16 : IWideNode
         n = Vector512.MaxNative(n, Vector512<float>.Zero);
         f = Vector512.MinNative(f * Vector512.Create(IWideNode.Widening), Vector512.Create(tMax));
         n.Store(near);
-        return (uint)Vector512.LessThanOrEqual(n, f).ExtractMostSignificantBits() & *(uint*)(node + 7 * 64 + 4);
+        return (uint)Vector512.LessThanOrEqual(n, f).ExtractMostSignificantBits() & *IWideNode.ChildMask(node, Width);
     }
 }
 
@@ -138,9 +150,20 @@ internal sealed unsafe partial class Bvh
     // only so that the memory lives as long as this BVH.
     private byte[] wideMemory = [], leafMemory = [];
     private byte* wideNodes;
-    /// <summary>The leaves, <see cref="PrimitivePacket"/>s and <see cref="IndexedLeaf"/>s, in 64-byte lines (a leaf child's code is ~(line * 2 + 1 if indexed)).</summary>
+    /// <summary>The leaves, <see cref="PrimitivePacket"/>s and <see cref="IndexedLeaf"/>s, in 64-byte lines (see <see cref="LeafCode"/>).</summary>
     private byte* leaves;
     private int leafLines, packetCount, indexedCount;
+
+    /// <summary>A leaf's code, whose complement its parent's child slot holds: its first line among the leaves, times 2, plus 1 for an indexed leaf.</summary>
+    private static int LeafCode(int line, bool indexed) => 2 * line + (indexed ? 1 : 0);
+
+    /// <summary>Where the leaf of <paramref name="code"/> (see <see cref="LeafCode"/>) starts, and whether it is an <see cref="IndexedLeaf"/>.</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static byte* LeafAt(byte* leaves, int code, out bool indexed)
+    {
+        indexed = (code & 1) != 0;
+        return leaves + (nint)(code >> 1) * 64;
+    }
 
     /// <summary>Children per wide node: <see cref="WideNode16"/>'s 16 where 512-bit vectors are fast, else <see cref="WideNode8"/>'s 8.</summary>
     internal int NodeWidth { get; }
@@ -153,7 +176,7 @@ internal sealed unsafe partial class Bvh
         Vector512.IsHardwareAccelerated && primitiveCount >= WideNode16.MinimumPrimitives ? WideNode16.Width : WideNode8.Width;
 
     /// <summary>Bytes per wide node (see <see cref="IWideNode"/>).</summary>
-    private int NodeBytes => 32 * NodeWidth;
+    private int NodeBytes => IWideNode.Bytes(NodeWidth);
 
     /// <summary>Number of wide nodes.</summary>
     internal int WideNodeCount { get; private set; }
@@ -345,8 +368,8 @@ internal sealed unsafe partial class Bvh
             (box[i], box[W + i], box[2 * W + i]) = (MathF.BitDecrement(c.Min.X), MathF.BitDecrement(c.Min.Y), MathF.BitDecrement(c.Min.Z));
             (box[3 * W + i], box[4 * W + i], box[5 * W + i]) = (MathF.BitIncrement(c.Max.X), MathF.BitIncrement(c.Max.Y), MathF.BitIncrement(c.Max.Z));
         }
-        int* children = (int*)(node + 24 * W);
-        uint* leafMask = (uint*)(children + W), childMask = leafMask + 1;
+        int* children = IWideNode.Children(node, W);
+        uint* leafMask = IWideNode.LeafMask(node, W), childMask = IWideNode.ChildMask(node, W);
         for (int i = 0; i < count; i++)
         {
             if (Nodes[open[i]].IsLeaf)
@@ -362,7 +385,7 @@ internal sealed unsafe partial class Bvh
 
     /// <summary>
     /// Turns a binary leaf into packets of eight, flat primitives first and spheres after them (reordering
-    /// the leaf's primitives so), and returns the code of the first packet (its line, times 2).
+    /// the leaf's primitives so), and returns the code of the first packet (<see cref="LeafCode"/>).
     /// </summary>
     private int AddPackets(in BvhNode leaf)
     {
@@ -414,7 +437,7 @@ internal sealed unsafe partial class Bvh
             packetCount++;
             start = stop;
         }
-        return 2 * first;
+        return LeafCode(first, indexed: false);
     }
 
     /// <summary>
@@ -552,18 +575,17 @@ internal sealed unsafe partial class Bvh
         int sp = 0, code = 0;
         while (true)
         {
-            byte* node = nodes + (nint)code * (32 * TNode.Width);
+            byte* node = nodes + (nint)code * IWideNode.Bytes(TNode.Width);
             uint mask = TNode.IntersectBoxes(node, in lanes, in wide, tMax, laneNear);
-            int* children = (int*)(node + 24 * TNode.Width);
-            uint leafMask = *(uint*)(children + TNode.Width);
+            int* children = IWideNode.Children(node, TNode.Width);
+            uint leafMask = *IWideNode.LeafMask(node, TNode.Width);
             uint entered = mask & leafMask;
             if (entered != 0)
             {
                 do
                 {
-                    int leaf = ~children[BitOperations.TrailingZeroCount(entered)];
-                    byte* at = leafBase + (nint)(leaf >> 1) * 64;
-                    if ((leaf & 1) != 0) IntersectIndexedLeaf((IndexedLeaf*)at, in wide, ref best);
+                    byte* at = LeafAt(leafBase, ~children[BitOperations.TrailingZeroCount(entered)], out bool indexed);
+                    if (indexed) IntersectIndexedLeaf((IndexedLeaf*)at, in wide, ref best);
                     else IntersectLeaf((PrimitivePacket*)at, in lanes, ref best);
                     entered &= entered - 1;
                 } while (entered != 0);
@@ -723,15 +745,14 @@ internal sealed unsafe partial class Bvh
         int sp = 0, code = 0;
         while (true)
         {
-            byte* node = nodes + (nint)code * (32 * TNode.Width);
+            byte* node = nodes + (nint)code * IWideNode.Bytes(TNode.Width);
             uint mask = TNode.IntersectBoxes(node, in lanes, in wide, tMax, laneNear);
-            int* children = (int*)(node + 24 * TNode.Width);
-            uint leafMask = *(uint*)(children + TNode.Width);
+            int* children = IWideNode.Children(node, TNode.Width);
+            uint leafMask = *IWideNode.LeafMask(node, TNode.Width);
             for (uint entered = mask & leafMask; entered != 0; entered &= entered - 1)
             {
-                int leaf = ~children[BitOperations.TrailingZeroCount(entered)];
-                byte* at = leaves + (nint)(leaf >> 1) * 64;
-                if ((leaf & 1) != 0 ? OccludesIndexedLeaf((IndexedLeaf*)at, in wide, tMax) : OccludesLeaf((PrimitivePacket*)at, in lanes, tMax)) return true;
+                byte* at = LeafAt(leaves, ~children[BitOperations.TrailingZeroCount(entered)], out bool indexed);
+                if (indexed ? OccludesIndexedLeaf((IndexedLeaf*)at, in wide, tMax) : OccludesLeaf((PrimitivePacket*)at, in lanes, tMax)) return true;
             }
             for (mask &= ~leafMask; mask != 0; mask &= mask - 1)
                 stack[sp++] = children[BitOperations.TrailingZeroCount(mask)];

@@ -65,7 +65,7 @@ internal sealed unsafe partial class Bvh
     /// <summary>Whether binary node <paramref name="n"/> is a leaf stored as an <see cref="IndexedLeaf"/>.</summary>
     private bool IsIndexed(int n) => useIndexed && indexedLeaf[n];
 
-    /// <summary>Writes a leaf that <see cref="IsIndexable"/> accepted as one <see cref="IndexedLeaf"/>; returns its code (its line, times 2, plus 1).</summary>
+    /// <summary>Writes a leaf that <see cref="IsIndexable"/> accepted as one <see cref="IndexedLeaf"/>; returns its code (<see cref="LeafCode"/>).</summary>
     private int AddIndexedLeaf(in BvhNode node)
     {
         IndexedLeaf leaf = default;
@@ -93,7 +93,7 @@ internal sealed unsafe partial class Bvh
         *(IndexedLeaf*)(leaves + (long)line * 64) = leaf;
         leafLines += sizeof(IndexedLeaf) / 64;
         indexedCount++;
-        return 2 * line + 1;
+        return LeafCode(line, indexed: true);
     }
 
     /// <summary>

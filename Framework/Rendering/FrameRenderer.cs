@@ -57,7 +57,7 @@ public static class FrameRenderer
     {
         // The first sample's stream key is the same for every pixel: one SplitMix64 per frame, not per pixel.
         ulong firstKey = Rng.SampleKey(seed, firstSample);
-        if (kernel.Scene.HideEmitters) kernel = new PastLights(kernel);
+        kernel = ForCameraRays(kernel);
         long total = 0;
         Parallel.For(0, accumulator.Height, options, () => 0L, (y, _, raysOnThread) =>
         {
@@ -92,8 +92,11 @@ public static class FrameRenderer
     {
         var rng = new Rng(seed, sample, (uint)(y * width + x));
         Ray ray = camera.ForImage(width, height).Generate(x, y, ref rng);
-        return (kernel.Scene.HideEmitters ? new PastLights(kernel) : kernel).Sample(ray, ref rng);
+        return ForCameraRays(kernel).Sample(ray, ref rng);
     }
+
+    /// <summary>The kernel that camera rays go to: <paramref name="kernel"/>, or for a scene that hides its lights, <see cref="PastLights"/> around it.</summary>
+    private static IKernel ForCameraRays(IKernel kernel) => kernel.Scene.HideEmitters ? new PastLights(kernel) : kernel;
 
     /// <summary>
     /// A kernel whose camera rays first pass the lights, for a scene that hides them from the camera
