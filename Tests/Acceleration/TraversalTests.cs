@@ -470,18 +470,11 @@ public class TraversalTests
         }
         Assert.True(roundTripping < soup.Count / 2, $"{roundTripping} of {soup.Count} triangles give their edges back: the test would not test much");
         var bvh = new Bvh(soup.ToArray(), WideNode16.Width, indexedLeaves: true);
-        int hits = 0;
-        for (int r = 0; r < 4000; r++)
-        {
-            var ray = new Ray(new Vector3(1000f) + 2f * RandomPoint(ref rng) - new Vector3(0.5f), RTTools.UniformSphere(ref rng));
-            Ray expected = ray;
-            BruteForceNearest(bvh.Primitives, ref expected);
-            Assert.True(bvh.Intersect(ref ray) == (expected.primIdx >= 0), $"ray {r}: hit differs from brute force (at {expected.t})");
-            if (expected.primIdx < 0) continue;
-            hits++;
-            Assert.True(ray.t == expected.t, $"ray {r}: BVH t {ray.t} (primitive {ray.primIdx}), brute force t {expected.t} (primitive {expected.primIdx})");
-        }
+        var rays = new Ray[4000];
+        for (int r = 0; r < rays.Length; r++)
+            rays[r] = new Ray(new Vector3(1000f) + 2f * RandomPoint(ref rng) - new Vector3(0.5f), RTTools.UniformSphere(ref rng));
         // 404 of the 4,000 rays hit the thin cloud of triangles.
+        int hits = MatchesBruteForceExactly(bvh, rays, "far from the origin");
         Assert.True(hits > 250, $"only {hits} hits");
     }
 
