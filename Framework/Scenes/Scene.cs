@@ -105,6 +105,9 @@ public sealed class Scene
     /// <summary>Number of primitives (triangles, quads, spheres) in the BVH.</summary>
     public int PrimitiveCount => bvh?.Primitives.Length ?? 0;
 
+    /// <summary>The BVH over the primitives, for tests that look at how it stores them.</summary>
+    internal Bvh Accelerator => bvh;
+
     /// <summary>Builds the BVH and the light list. Idempotent and thread-safe; kernels call it when they are made.</summary>
     public Scene Prepare()
     {

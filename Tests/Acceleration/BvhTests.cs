@@ -156,6 +156,98 @@ public sealed class BvhTests
         Assert.True(occluded > rays / 4, $"only {occluded} of {rays} rays were occluded");
     }
 
+    /// <summary>
+    /// Meshes among spheres and rectangles: the meshes' triangles share corners, so the BVH stores them in indexed
+    /// leaves where the processor has AVX-512 (see <see cref="IndexedLeaf"/>), and <see cref="Scene.Intersect"/> must still
+    /// name the object a loop over every primitive finds, at the same distance, through the leaves' own order.
+    /// </summary>
+    [Fact]
+    public void Scenes_with_meshes_find_the_objects_a_loop_finds()
+    {
+        int hits = 0, meshHits = 0, rays = 0;
+        for (uint seed = 1; seed <= 12; seed++)
+        {
+            var rng = new Rng(seed * 31337u);
+            var scene = new Scene($"meshes {seed}");
+            var items = new List<(int ObjIdx, Primitive Primitive)>();
+            var meshObjects = new HashSet<int>();
+            for (int m = 0; m < 3; m++)
+            {
+                Mesh mesh = BumpyMesh(ref rng, 8 + rng.NextInt(20), faceNormals: m == 2);
+                int objIdx = scene.Add(mesh, Material.Diffuse(Vector3.One));
+                meshObjects.Add(objIdx);
+                for (int t = 0; t < mesh.TriangleCount; t++)
+                    items.Add((objIdx, Primitive.Triangle(mesh.Positions[mesh.Indices[3 * t]], mesh.Positions[mesh.Indices[3 * t + 1]], mesh.Positions[mesh.Indices[3 * t + 2]])));
+            }
+            for (int i = 0; i < 60; i++)
+            {
+                Item item = RandomItem(ref rng, 1 + i % 2, 0.2f);
+                items.Add((scene.Add(item.Shape, Material.Diffuse(Vector3.One)), item.Primitive));
+            }
+            scene.Prepare();
+            if (IndexedLeaf.IsSupported)
+                Assert.True(scene.Accelerator.IndexedLeafCount > 0, $"seed {seed}: the meshes got no indexed leaves");
+            for (int r = 0; r < 400; r++, rays++)
+            {
+                Ray ray = RandomRay(ref rng);
+                float best = ray.t;
+                var at = new List<int>();
+                foreach ((int objIdx, Primitive primitive) in items)
+                {
+                    float t = primitive.Intersect(ray.O, ray.D, ray.t, out _, out _);
+                    if (t < best)
+                    {
+                        best = t;
+                        at.Clear();
+                    }
+                    if (t == best && t < ray.t) at.Add(objIdx);
+                }
+                Ray traced = ray;
+                scene.Intersect(ref traced);
+                string what = $"seed {seed}, ray {r} ({ray.O} -> {ray.D}, t {ray.t})";
+                if (at.Count == 0)
+                {
+                    Assert.False(traced.Hit, $"{what}: the BVH hit object {traced.objIdx} at {traced.t}; brute force hits nothing");
+                    continue;
+                }
+                hits++;
+                if (meshObjects.Contains(at[0])) meshHits++;
+                Assert.True(traced.Hit && traced.t == best, $"{what}: the BVH found object {traced.objIdx} at {traced.t}; brute force object {at[0]} at {best}");
+                Assert.Contains(traced.objIdx, at);
+            }
+        }
+        // 615 and 981 of the 4,800 rays with these seeds: enough that every mesh is met often.
+        Assert.True(meshHits > rays / 10 && hits > rays / 6, $"{meshHits} of {rays} rays hit a mesh and {hits} anything");
+    }
+
+    /// <summary>A random bumpy grid of <paramref name="n"/> by <paramref name="n"/> quads, two triangles each, turned and placed at random in the unit cube, with a normal per vertex.</summary>
+    private static Mesh BumpyMesh(ref Rng rng, int n, bool faceNormals)
+    {
+        Vector3 origin = P(ref rng), u = 1.5f * Vector3.Normalize(P(ref rng)), w = Vector3.Normalize(P(ref rng));
+        Vector3 v = 1.5f * Vector3.Normalize(Vector3.Cross(w, u)), up = Vector3.Normalize(Vector3.Cross(u, v));
+        var positions = new Vector3[(n + 1) * (n + 1)];
+        var normals = new Vector3[positions.Length];
+        for (int i = 0; i <= n; i++)
+        {
+            for (int j = 0; j <= n; j++)
+            {
+                float height = 0.05f * MathF.Sin(7f * i / n) * MathF.Cos(5f * j / n) + 0.002f * rng.RandomFloat();
+                positions[i * (n + 1) + j] = origin + (i / (float)n - 0.5f) * u + (j / (float)n - 0.5f) * v + height * up;
+                normals[i * (n + 1) + j] = Vector3.Normalize(up + 0.2f * P(ref rng));
+            }
+        }
+        var indices = new List<int>();
+        for (int i = 0; i < n; i++)
+        {
+            for (int j = 0; j < n; j++)
+            {
+                int a = i * (n + 1) + j, b = a + 1, c = a + n + 1, d = c + 1;
+                indices.AddRange([a, c, b, b, c, d]);
+            }
+        }
+        return new Mesh(positions, indices, normals, faceNormals);
+    }
+
     [Fact]
     public void The_tree_keeps_every_primitive_once_and_each_node_bounds_its_primitives()
     {
