@@ -1,3 +1,4 @@
+using System.Diagnostics;
 using System.Numerics;
 using System.Runtime.CompilerServices;
 using System.Runtime.InteropServices;
@@ -572,9 +573,10 @@ internal sealed unsafe partial class Bvh
         // The nearest hit so far, made larger by the rounding a node's entry distance and a hit's distance may
         // differ by (see PruneMargin): a node is skipped only when it is entered beyond that.
         float tBest = tMax * PruneMargin;
-        int sp = 0, code = 0;
+        int sp = 0, code = 0, visits = 0;
         while (true)
         {
+            CheckWellFormed<TNode>(ref visits, sp);
             byte* node = nodes + (nint)code * IWideNode.Bytes(TNode.Width);
             uint mask = TNode.IntersectBoxes(node, in lanes, in wide, tMax, laneNear);
             int* children = IWideNode.Children(node, TNode.Width);
@@ -636,6 +638,19 @@ internal sealed unsafe partial class Bvh
             } while (stackNear[sp] > tBest);
             code = stack[sp];
         }
+    }
+
+    /// <summary>
+    /// In Debug builds (the tests'), before each node a traversal visits: an error where the tree cannot be well formed,
+    /// because the ray has visited more nodes than there are (a child leads back up the tree) or the stack has no room
+    /// left for the node's children. A broken traversal then fails its test instead of hanging it or writing past the
+    /// stack. Release builds leave the call out (the visits are not even counted).
+    /// </summary>
+    [Conditional("DEBUG")]
+    private void CheckWellFormed<TNode>(ref int visits, int sp) where TNode : IWideNode
+    {
+        if (++visits > WideNodeCount || sp > WideStackSize<TNode>() - TNode.Width)
+            throw new InvalidOperationException($"BVH traversal: visit {visits} of a tree of {WideNodeCount} wide nodes, {sp} nodes stacked: the tree is malformed");
     }
 
     /// <summary>
@@ -742,9 +757,10 @@ internal sealed unsafe partial class Bvh
         int* stack = stackalloc int[WideStackSize<TNode>()];
         float* laneNear = stackalloc float[TNode.Width];
         byte* nodes = wideNodes;
-        int sp = 0, code = 0;
+        int sp = 0, code = 0, visits = 0;
         while (true)
         {
+            CheckWellFormed<TNode>(ref visits, sp);
             byte* node = nodes + (nint)code * IWideNode.Bytes(TNode.Width);
             uint mask = TNode.IntersectBoxes(node, in lanes, in wide, tMax, laneNear);
             int* children = IWideNode.Children(node, TNode.Width);

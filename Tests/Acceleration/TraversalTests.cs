@@ -384,7 +384,8 @@ public class TraversalTests
     /// <summary>
     /// Rays of infinite length with every direction component positive: they meet an unused lane's +infinity
     /// planes at infinity, within their reach, and would enter it (and read a child that is not there) but for
-    /// the node's child mask.
+    /// the node's child mask. Without the mask these rays go round the tree without end; the tests' Debug build
+    /// stops them (Bvh.CheckWellFormed), so this test fails instead of hanging.
     /// </summary>
     [Theory]
     [MemberData(nameof(Layouts))]
