@@ -27,6 +27,7 @@ public class BvhBenchmarks
     private Bvh bvh = null!;
     private Ray[] bounces = [];
     private Ray[] shadowRays = [];
+    private Ray[] inward = [], outward = [];
 
     [GlobalSetup]
     public void Setup()
@@ -34,6 +35,11 @@ public class BvhBenchmarks
         triangles = DisplacedSphere(Rings, Segments, seed: 1);
         bvh = new Bvh(triangles, NodeWidth);
         (bounces, shadowRays) = DiffuseRays(triangles, RayCount, seed: 2);
+        // The two halves of such rays, apart: those leaving into the sphere (they cross it to its far side) and
+        // those leaving it (most miss, or meet a bump nearby). RayCount / 2 of each, from a second, larger draw.
+        Ray[] more = DiffuseRays(triangles, 4 * RayCount, seed: 3).Bounces;
+        inward = more.Where(r => Vector3.Dot(r.D, r.O) < 0).Take(RayCount / 2).ToArray();
+        outward = more.Where(r => Vector3.Dot(r.D, r.O) >= 0).Take(RayCount / 2).ToArray();
     }
 
     /// <summary>A sphere of <paramref name="rings"/> by <paramref name="segments"/> quads, two triangles each, with bumps of 5% of the radius and 0.2% of noise.</summary>
@@ -101,10 +107,50 @@ public class BvhBenchmarks
     public int Build() => new Bvh(triangles, NodeWidth).NodeCount;
 
     [Benchmark(OperationsPerInvoke = RayCount)]
-    public int DiffuseBounces()
+    public int DiffuseBounces() => Trace(bounces);
+
+    /// <summary>Bounce rays into the sphere only: each crosses it, past the boxes of every patch of surface it passes.</summary>
+    [Benchmark(OperationsPerInvoke = RayCount / 2)]
+    public int InwardBounces() => Trace(inward);
+
+    /// <summary>Bounce rays out of the sphere only.</summary>
+    [Benchmark(OperationsPerInvoke = RayCount / 2)]
+    public int OutwardBounces() => Trace(outward);
+
+    /// <summary>
+    /// Each of <see cref="DiffuseBounces"/>' rays traced twice in a row (time per trace): the second trace finds the
+    /// nodes and leaves it reads in the L1 cache, so where this is much faster than <see cref="DiffuseBounces"/> the
+    /// caches are what rays wait for.
+    /// </summary>
+    [Benchmark(OperationsPerInvoke = 2 * RayCount)]
+    public int TracedTwice() => TraceRepeatedly(bounces.Length, 2);
+
+    /// <summary>
+    /// The first sixteenth of the rays, each traced sixteen times in a row (time per trace): the processor's branch
+    /// predictor learns the ray's path through the tree, so this is about what a ray costs when no branch is
+    /// mispredicted and nothing is waited for in memory.
+    /// </summary>
+    [Benchmark(OperationsPerInvoke = RayCount)]
+    public int TracedSixteenTimes() => TraceRepeatedly(bounces.Length / 16, 16);
+
+    private int TraceRepeatedly(int count, int times)
     {
         int hits = 0;
         Ray[] rays = bounces;
+        for (int i = 0; i < count; i++)
+        {
+            for (int k = 0; k < times; k++)
+            {
+                Ray ray = rays[i];
+                if (bvh.Intersect(ref ray)) hits++;
+            }
+        }
+        return hits;
+    }
+
+    private int Trace(Ray[] rays)
+    {
+        int hits = 0;
         for (int i = 0; i < rays.Length; i++)
         {
             Ray ray = rays[i];
