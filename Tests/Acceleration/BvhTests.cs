@@ -84,21 +84,44 @@ public sealed class BvhTests
     }
 
     /// <summary>The nearest hit by testing every primitive: its distance and every object at exactly that distance.</summary>
-    private static (float T, List<int> Objects) BruteForce(Item[] items, in Ray ray)
+    private static (float T, List<int> Objects) BruteForce(IReadOnlyList<(int ObjIdx, Primitive Primitive)> items, in Ray ray)
     {
         float best = ray.t;
         var at = new List<int>();
-        for (int i = 0; i < items.Length; i++)
+        foreach ((int objIdx, Primitive primitive) in items)
         {
-            float t = items[i].Primitive.Intersect(ray.O, ray.D, ray.t, out _, out _);
+            float t = primitive.Intersect(ray.O, ray.D, ray.t, out _, out _);
             if (t < best)
             {
                 best = t;
                 at.Clear();
             }
-            if (t == best && t < ray.t) at.Add(i);
+            if (t == best && t < ray.t) at.Add(objIdx);
         }
         return (best, at);
+    }
+
+    /// <summary>The random scene's objects as the brute force tests them: each shape's index in the scene and its primitive.</summary>
+    private static (int ObjIdx, Primitive Primitive)[] Numbered(Item[] items) => items.Select((item, i) => (i, item.Primitive)).ToArray();
+
+    /// <summary>
+    /// Traces <paramref name="ray"/> through the scene and asserts that it finds what the brute force finds: nothing, or
+    /// a hit at the same distance on one of the objects there. Returns those objects (none on a miss).
+    /// </summary>
+    private static List<int> AssertFindsWhatALoopFinds(Scene scene, IReadOnlyList<(int ObjIdx, Primitive Primitive)> items, Ray ray, string what)
+    {
+        (float t, List<int> objects) = BruteForce(items, ray);
+        Ray traced = ray;
+        scene.Intersect(ref traced);
+        if (objects.Count == 0)
+        {
+            Assert.False(traced.Hit, $"{what}: the BVH hit object {traced.objIdx} at {traced.t}; brute force hits nothing");
+            return objects;
+        }
+        Assert.True(traced.Hit, $"{what}: the BVH missed object {objects[0]} at {t}");
+        Assert.True(traced.t == t, $"{what}: the BVH hit object {traced.objIdx} at {traced.t}; brute force object {objects[0]} at {t}");
+        Assert.Contains(traced.objIdx, objects);
+        return objects;
     }
 
     [Fact]
@@ -108,23 +131,12 @@ public sealed class BvhTests
         for (uint seed = 1; seed <= 150; seed++)
         {
             (Scene scene, Item[] items) = RandomScene(seed);
+            var numbered = Numbered(items);
             var rng = new Rng(seed * 7919u);
             for (int r = 0; r < 200; r++, rays++)
             {
                 Ray ray = RandomRay(ref rng);
-                (float t, List<int> objects) = BruteForce(items, ray);
-                Ray traced = ray;
-                scene.Intersect(ref traced);
-                string what = $"seed {seed}, ray {r} ({ray.O} -> {ray.D}, t {ray.t})";
-                if (objects.Count == 0)
-                {
-                    Assert.False(traced.Hit, $"{what}: the BVH hit object {traced.objIdx} at {traced.t}; brute force hits nothing");
-                    continue;
-                }
-                hits++;
-                Assert.True(traced.Hit, $"{what}: the BVH missed object {objects[0]} at {t}");
-                Assert.Equal(t, traced.t);
-                Assert.Contains(traced.objIdx, objects);
+                if (AssertFindsWhatALoopFinds(scene, numbered, ray, $"seed {seed}, ray {r} ({ray.O} -> {ray.D}, t {ray.t})").Count > 0) hits++;
             }
         }
         Assert.True(hits > rays / 4, $"only {hits} of {rays} rays hit anything");
@@ -137,11 +149,12 @@ public sealed class BvhTests
         for (uint seed = 1; seed <= 150; seed++)
         {
             (Scene scene, Item[] items) = RandomScene(seed);
+            var numbered = Numbered(items);
             var rng = new Rng(seed * 104729u);
             for (int r = 0; r < 200; r++, rays++)
             {
                 Ray ray = RandomRay(ref rng);
-                (float t, List<int> objects) = BruteForce(items, ray);
+                (float t, List<int> objects) = BruteForce(numbered, ray);
                 string what = $"seed {seed}, ray {r} ({ray.O} -> {ray.D}, t {ray.t})";
                 Assert.True(scene.IsOccluded(ray) == objects.Count > 0, $"{what}: IsOccluded {scene.IsOccluded(ray)}, brute force {objects.Count > 0}");
                 if (objects.Count == 0) continue;
@@ -190,30 +203,10 @@ public sealed class BvhTests
             for (int r = 0; r < 400; r++, rays++)
             {
                 Ray ray = RandomRay(ref rng);
-                float best = ray.t;
-                var at = new List<int>();
-                foreach ((int objIdx, Primitive primitive) in items)
-                {
-                    float t = primitive.Intersect(ray.O, ray.D, ray.t, out _, out _);
-                    if (t < best)
-                    {
-                        best = t;
-                        at.Clear();
-                    }
-                    if (t == best && t < ray.t) at.Add(objIdx);
-                }
-                Ray traced = ray;
-                scene.Intersect(ref traced);
-                string what = $"seed {seed}, ray {r} ({ray.O} -> {ray.D}, t {ray.t})";
-                if (at.Count == 0)
-                {
-                    Assert.False(traced.Hit, $"{what}: the BVH hit object {traced.objIdx} at {traced.t}; brute force hits nothing");
-                    continue;
-                }
+                List<int> objects = AssertFindsWhatALoopFinds(scene, items, ray, $"seed {seed}, ray {r} ({ray.O} -> {ray.D}, t {ray.t})");
+                if (objects.Count == 0) continue;
                 hits++;
-                if (meshObjects.Contains(at[0])) meshHits++;
-                Assert.True(traced.Hit && traced.t == best, $"{what}: the BVH found object {traced.objIdx} at {traced.t}; brute force object {at[0]} at {best}");
-                Assert.Contains(traced.objIdx, at);
+                if (meshObjects.Contains(objects[0])) meshHits++;
             }
         }
         // 615 and 981 of the 4,800 rays with these seeds: enough that every mesh is met often.
