@@ -576,7 +576,7 @@ internal sealed unsafe partial class Bvh
         int sp = 0, code = 0, visits = 0;
         while (true)
         {
-            CheckWellFormed<TNode>(ref visits, sp);
+            CheckWellFormed<TNode>(ref visits, sp, code);
             byte* node = nodes + (nint)code * IWideNode.Bytes(TNode.Width);
             uint mask = TNode.IntersectBoxes(node, in lanes, in wide, tMax, laneNear);
             int* children = IWideNode.Children(node, TNode.Width);
@@ -642,15 +642,15 @@ internal sealed unsafe partial class Bvh
 
     /// <summary>
     /// In Debug builds (the tests'), before each node a traversal visits: an error where the tree cannot be well formed,
-    /// because the ray has visited more nodes than there are (a child leads back up the tree) or the stack has no room
-    /// left for the node's children. A broken traversal then fails its test instead of hanging it or writing past the
-    /// stack. Release builds leave the call out (the visits are not even counted).
+    /// because the node is not one of the tree's, the ray has visited more nodes than there are (a child leads back up
+    /// the tree), or the stack has no room left for the node's children. A broken traversal then fails its test instead
+    /// of hanging it or reading and writing past its memory. Release builds leave the call out (the visits are not even counted).
     /// </summary>
     [Conditional("DEBUG")]
-    private void CheckWellFormed<TNode>(ref int visits, int sp) where TNode : IWideNode
+    private void CheckWellFormed<TNode>(ref int visits, int sp, int code) where TNode : IWideNode
     {
-        if (++visits > WideNodeCount || sp > WideStackSize<TNode>() - TNode.Width)
-            throw new InvalidOperationException($"BVH traversal: visit {visits} of a tree of {WideNodeCount} wide nodes, {sp} nodes stacked: the tree is malformed");
+        if (++visits > WideNodeCount || (uint)code >= (uint)WideNodeCount || sp > WideStackSize<TNode>() - TNode.Width)
+            throw new InvalidOperationException($"BVH traversal: node {code}, visit {visits} of a tree of {WideNodeCount} wide nodes, {sp} nodes stacked: the tree is malformed");
     }
 
     /// <summary>
@@ -760,7 +760,7 @@ internal sealed unsafe partial class Bvh
         int sp = 0, code = 0, visits = 0;
         while (true)
         {
-            CheckWellFormed<TNode>(ref visits, sp);
+            CheckWellFormed<TNode>(ref visits, sp, code);
             byte* node = nodes + (nint)code * IWideNode.Bytes(TNode.Width);
             uint mask = TNode.IntersectBoxes(node, in lanes, in wide, tMax, laneNear);
             int* children = IWideNode.Children(node, TNode.Width);

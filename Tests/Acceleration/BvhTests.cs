@@ -108,10 +108,13 @@ public sealed class BvhTests
     /// Traces <paramref name="ray"/> through the scene and asserts that it finds what the brute force finds: nothing, or
     /// a hit at the same distance on one of the objects there. Returns those objects (none on a miss).
     /// </summary>
-    private static List<int> AssertFindsWhatALoopFinds(Scene scene, IReadOnlyList<(int ObjIdx, Primitive Primitive)> items, Ray ray, string what)
+    private static List<int> AssertFindsWhatALoopFinds(Scene scene, IReadOnlyList<(int ObjIdx, Primitive Primitive)> items, Ray ray, string what) =>
+        AssertFindsWhatALoopFinds(scene, items, ray, what, out _);
+
+    private static List<int> AssertFindsWhatALoopFinds(Scene scene, IReadOnlyList<(int ObjIdx, Primitive Primitive)> items, Ray ray, string what, out Ray traced)
     {
         (float t, List<int> objects) = BruteForce(items, ray);
-        Ray traced = ray;
+        traced = ray;
         scene.Intersect(ref traced);
         if (objects.Count == 0)
         {
@@ -177,12 +180,14 @@ public sealed class BvhTests
     [Fact]
     public void Scenes_with_meshes_find_the_objects_a_loop_finds()
     {
-        int hits = 0, meshHits = 0, rays = 0;
+        int hits = 0, meshHits = 0, normalsChecked = 0, rays = 0;
         for (uint seed = 1; seed <= 12; seed++)
         {
             var rng = new Rng(seed * 31337u);
             var scene = new Scene($"meshes {seed}");
             var items = new List<(int ObjIdx, Primitive Primitive)>();
+            // Per item of a mesh, its triangle's corner normals (none for face normals); absent for the other shapes.
+            var triangles = new Dictionary<int, Vector3[]?>();
             var meshObjects = new HashSet<int>();
             for (int m = 0; m < 3; m++)
             {
@@ -190,7 +195,11 @@ public sealed class BvhTests
                 int objIdx = scene.Add(mesh, Material.Diffuse(Vector3.One));
                 meshObjects.Add(objIdx);
                 for (int t = 0; t < mesh.TriangleCount; t++)
-                    items.Add((objIdx, Primitive.Triangle(mesh.Positions[mesh.Indices[3 * t]], mesh.Positions[mesh.Indices[3 * t + 1]], mesh.Positions[mesh.Indices[3 * t + 2]])));
+                {
+                    int[] corner = [mesh.Indices[3 * t], mesh.Indices[3 * t + 1], mesh.Indices[3 * t + 2]];
+                    triangles[items.Count] = mesh.FaceNormals ? null : corner.Select(i => mesh.Normals![i]).ToArray();
+                    items.Add((objIdx, Primitive.Triangle(mesh.Positions[corner[0]], mesh.Positions[corner[1]], mesh.Positions[corner[2]])));
+                }
             }
             for (int i = 0; i < 60; i++)
             {
@@ -203,14 +212,37 @@ public sealed class BvhTests
             for (int r = 0; r < 400; r++, rays++)
             {
                 Ray ray = RandomRay(ref rng);
-                List<int> objects = AssertFindsWhatALoopFinds(scene, items, ray, $"seed {seed}, ray {r} ({ray.O} -> {ray.D}, t {ray.t})");
+                string what = $"seed {seed}, ray {r} ({ray.O} -> {ray.D}, t {ray.t})";
+                List<int> objects = AssertFindsWhatALoopFinds(scene, items, ray, what, out Ray traced);
                 if (objects.Count == 0) continue;
                 hits++;
-                if (meshObjects.Contains(objects[0])) meshHits++;
+                if (!meshObjects.Contains(objects[0])) continue;
+                meshHits++;
+                // Where one mesh triangle alone is nearest, the scene reports its normal, from the hit's u, v: a hit on
+                // another triangle of the same mesh (a wrong index in the leaf order) names the right object, not this.
+                int[] nearest = Enumerable.Range(0, items.Count).Where(i => items[i].Primitive.Intersect(ray.O, ray.D, ray.t, out _, out _) == traced.t).ToArray();
+                if (nearest.Length != 1 || !triangles.TryGetValue(nearest[0], out Vector3[]? corners)) continue;
+                Assert.True(traced.N == ExpectedNormal(items[nearest[0]].Primitive, corners, ray), $"{what}: normal {traced.N}, the triangle's is {ExpectedNormal(items[nearest[0]].Primitive, corners, ray)}");
+                normalsChecked++;
             }
         }
         // 615 and 981 of the 4,800 rays with these seeds: enough that every mesh is met often.
         Assert.True(meshHits > rays / 10 && hits > rays / 6, $"{meshHits} of {rays} rays hit a mesh and {hits} anything");
+        // All 615 with these seeds (a ray meets a shared edge or corner exactly only by rare chance); nine in ten must be checked.
+        Assert.True(normalsChecked > meshHits * 9 / 10, $"only {normalsChecked} of {meshHits} mesh hits had one nearest triangle");
+    }
+
+    /// <summary>
+    /// The normal <see cref="Scene.Intersect"/> reports for a hit on a mesh triangle, with its arithmetic: the corner normals
+    /// interpolated at the hit's u, v (the flat normal without them), turned to face the ray by the flat normal.
+    /// </summary>
+    private static Vector3 ExpectedNormal(in Primitive triangle, Vector3[]? corners, in Ray ray)
+    {
+        triangle.Intersect(ray.O, ray.D, ray.t, out float u, out float v);
+        Vector3 flat = Vector3.Cross(triangle.E1, triangle.E2);
+        flat /= flat.Length();
+        Vector3 shading = corners is null ? flat : Vector3.Normalize((1 - u - v) * corners[0] + u * corners[1] + v * corners[2]);
+        return flat.X * ray.D.X + flat.Y * ray.D.Y + flat.Z * ray.D.Z > 0 ? -shading : shading;
     }
 
     /// <summary>A random bumpy grid of <paramref name="n"/> by <paramref name="n"/> quads, two triangles each, turned and placed at random in the unit cube, with a normal per vertex.</summary>
