@@ -72,11 +72,9 @@ internal sealed unsafe partial class Bvh
         Nodes = GC.AllocateUninitializedArray<BvhNode>(Math.Max(1, 2 * n - 1));
         NodeCount = 1;
         indexedLeaf = useIndexed ? new bool[Nodes.Length] : [];
-        source = useIndexed ? primitives.ToArray() : [];
         Nodes[0] = new BvhNode { LeftFirst = 0, Count = n };
         UpdateBounds(0, out Vector128<float> centroidMin, out Vector128<float> centroidMax);
-        if (n > 0) Subdivide(0, 0, centroidMin, centroidMax, indexable: false);
-        source = [];
+        if (n > 0) Subdivide(primitives, 0, 0, centroidMin, centroidMax, indexable: false);
         Primitives = GC.AllocateUninitializedArray<Primitive>(n);
         for (int i = 0; i < n; i++) Primitives[i] = primitives[Order[i]];
         BuildWide();
@@ -111,12 +109,13 @@ internal sealed unsafe partial class Bvh
         node.Max = max.AsVector3();
     }
 
+    /// <param name="primitives">The input, in input order (<see cref="Order"/> maps build order to it).</param>
     /// <param name="indexable">Known to fit an <see cref="IndexedLeaf"/> (a part of a node that does), so not checked again.</param>
-    private void Subdivide(int nodeIndex, int depth, Vector128<float> centroidMin, Vector128<float> centroidMax, bool indexable)
+    private void Subdivide(ReadOnlySpan<Primitive> primitives, int nodeIndex, int depth, Vector128<float> centroidMin, Vector128<float> centroidMax, bool indexable)
     {
         Depth = Math.Max(Depth, depth);
         ref BvhNode node = ref Nodes[nodeIndex];
-        indexable = useIndexed && node.Count <= IndexedLeaf.Width && (indexable || IsIndexable(node.LeftFirst, node.Count));
+        indexable = useIndexed && node.Count <= IndexedLeaf.Width && (indexable || IsIndexable(primitives, node.LeftFirst, node.Count));
         if (useIndexed) indexedLeaf[nodeIndex] = indexable;
         if (node.Count <= 1 || depth >= StackSize - 2) return;
         float leafCost = IntersectionCost * LeafTests(node.Count, indexable);
@@ -166,13 +165,11 @@ internal sealed unsafe partial class Bvh
         node.LeftFirst = left;
         node.Count = 0;
         if (useIndexed) indexedLeaf[nodeIndex] = false;
-        Subdivide(left, depth + 1, leftCMin, leftCMax, indexable);
-        Subdivide(left + 1, depth + 1, rightCMin, rightCMax, indexable);
+        Subdivide(primitives, left, depth + 1, leftCMin, leftCMax, indexable);
+        Subdivide(primitives, left + 1, depth + 1, rightCMin, rightCMax, indexable);
     }
 
     private readonly bool useIndexed;
-    /// <summary>The input, in input order, while the build checks which leaves fit an <see cref="IndexedLeaf"/>.</summary>
-    private Primitive[] source = [];
 
     /// <summary>
     /// What an indexed leaf's test costs in packet tests: twice the lanes and the corners' permutes, in about the
@@ -187,13 +184,13 @@ internal sealed unsafe partial class Bvh
     /// them, and each triangle's edges recovered exactly from its corners (<c>(A + E1) - A == E1</c>, as values), so that
     /// the indexed test computes exactly what <see cref="Primitive.Intersect"/> does.
     /// </summary>
-    private bool IsIndexable(int first, int count)
+    private bool IsIndexable(ReadOnlySpan<Primitive> primitives, int first, int count)
     {
         Span<Vector3> corners = stackalloc Vector3[IndexedLeaf.Width];
         int used = 0;
         for (int i = first; i < first + count; i++)
         {
-            ref Primitive p = ref source[Order[i]];
+            ref readonly Primitive p = ref primitives[Order[i]];
             if (p.Kind != PrimitiveKind.Triangle || !IndexedLeaf.Corners(in p, out Vector3 b, out Vector3 c)) return false;
             if (!IndexedLeaf.AddCorner(corners, ref used, p.A) || !IndexedLeaf.AddCorner(corners, ref used, b) || !IndexedLeaf.AddCorner(corners, ref used, c)) return false;
         }
