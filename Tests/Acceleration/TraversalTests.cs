@@ -22,13 +22,17 @@ public class TraversalTests
     /// <summary>Both node widths the BVH builds (<see cref="WideNode8"/>, <see cref="WideNode16"/>), whichever this processor would choose.</summary>
     public static TheoryData<int> Widths => new() { WideNode8.Width, WideNode16.Width };
 
+    /// <summary>Every layout of the tree: both node widths, each with leaves that may or may not be indexed.</summary>
+    private static readonly (int Width, bool Indexed)[] NodeLayouts =
+        [(WideNode8.Width, false), (WideNode16.Width, false), (WideNode8.Width, true), (WideNode16.Width, true)];
+
     /// <summary>Seed, number of primitives, node width, and whether leaves may be indexed (a soup's leaves of five triangles or fewer can be).</summary>
     public static TheoryData<int, int, int, bool> Soups
     {
         get
         {
             var soups = new TheoryData<int, int, int, bool>();
-            foreach ((int width, bool indexed) in new[] { (8, false), (16, false), (8, true), (16, true) })
+            foreach ((int width, bool indexed) in NodeLayouts)
                 foreach ((int seed, int count) in new[] { (1, 1), (2, 3), (3, 5), (4, 17), (5, 64), (6, 300), (7, 2000) })
                     soups.Add(seed, count, width, indexed);
             return soups;
@@ -261,7 +265,15 @@ public class TraversalTests
     }
 
     /// <summary>Node width and whether leaves may be indexed.</summary>
-    public static TheoryData<int, bool> Layouts => new() { { 8, false }, { 16, false }, { 8, true }, { 16, true } };
+    public static TheoryData<int, bool> Layouts
+    {
+        get
+        {
+            var layouts = new TheoryData<int, bool>();
+            foreach ((int width, bool indexed) in NodeLayouts) layouts.Add(width, indexed);
+            return layouts;
+        }
+    }
 
     /// <summary>
     /// Meshes (triangles sharing corners, which the BVH stores as <see cref="IndexedLeaf"/>s where AVX-512 allows):
