@@ -44,7 +44,7 @@ public sealed class ObjLoaderTests
     public void A_file_that_never_ends_is_an_error_not_a_hang()
     {
         // A device named as the OBJ (here the endless /dev/zero, where the system has one): read up to a limit, then refused.
-        if (!File.Exists("/dev/zero")) return;
+        if (!File.Exists("/dev/zero")) Assert.Skip("this system has no /dev/zero");
         var e = Assert.Throws<SceneLoadException>(() => ObjLoader.Load("/dev/zero", faceNormals: false));
         Assert.Contains("not a regular file", e.Message);
         // A named pipe with no writer, whose opening would wait for ever (where the system can make one).
@@ -54,7 +54,7 @@ public sealed class ObjLoaderTests
         {
             using var mkfifo = System.Diagnostics.Process.Start("mkfifo", [mesh, scene]);
             mkfifo.WaitForExit();
-            if (mkfifo.ExitCode != 0) return;
+            if (mkfifo.ExitCode != 0) Assert.Skip("this system cannot make a named pipe");
             Assert.Contains("not a regular file", Assert.Throws<SceneLoadException>(() => ObjLoader.Load(mesh, faceNormals: false)).Message);
             Assert.Contains("not a regular file", Assert.Throws<SceneLoadException>(() => SceneLibrary.Load(scene)).Message);
         }
