@@ -32,7 +32,8 @@ public abstract class DirectLightKernel(Scene scene) : Kernel(scene)
                 if (ray.backFacing && !material.twoSided) return BLACK;
                 return material.albedo * LightSeenAlong(Scattering.Reflected(ray));
             case Lobe.Dielectric:
-                return material.albedo * LightSeenAlong(Scattering.ThroughDielectric(ray, material, ref rng));
+                Ray through = Scattering.ThroughDielectric(ray, material, ref rng, out float crossing);
+                return material.albedo * crossing * LightSeenAlong(through);
         }
         if (ray.backFacing && !material.twoSided) return BLACK;
         return DirectLight(ray, material, ref rng);

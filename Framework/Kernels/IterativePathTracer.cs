@@ -40,7 +40,8 @@ public class IterativePathTracer(Scene scene) : Kernel(scene)
                     ray = Scattering.Reflected(ray);
                     continue;
                 case Lobe.Dielectric:
-                    ray = Scattering.ThroughDielectric(ray, material, ref rng);
+                    ray = Scattering.ThroughDielectric(ray, material, ref rng, out float crossing);
+                    throughput *= crossing;
                     continue;
             }
             if (ray.backFacing && !material.twoSided) return radiance;

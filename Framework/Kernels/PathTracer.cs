@@ -73,8 +73,8 @@ public class PathTracer(Scene scene) : Kernel(scene)
                 Ray reflected = Scattering.Reflected(ray);
                 return material.albedo / survival * Sample(ref reflected, ref rng, depth + 1);
             case Lobe.Dielectric:
-                Ray through = Scattering.ThroughDielectric(ray, material, ref rng);
-                return material.albedo / survival * Sample(ref through, ref rng, depth + 1);
+                Ray through = Scattering.ThroughDielectric(ray, material, ref rng, out float crossing);
+                return material.albedo * (crossing / survival) * Sample(ref through, ref rng, depth + 1);
         }
         if (ray.backFacing && !material.twoSided) return BLACK;
         // continue in random direction

@@ -16,13 +16,19 @@ public static class Scattering
     /// <summary>
     /// The ray that leaves a smooth dielectric (slide 38): it reflects with the probability the Fresnel
     /// equations give and refracts otherwise; past the critical angle it always reflects (total internal
-    /// reflection). Choosing with the Fresnel probability makes the weight of either choice one.
+    /// reflection). Choosing with the Fresnel probability makes the weight of either choice one, but for
+    /// the change in radiance across the surface: <paramref name="weight"/> is 1 for the reflected ray and
+    /// (n1 / n2)^2 for the refracted one.
     /// </summary>
     /// <remarks>
-    /// Radiance crossing into a denser medium is also scaled by (n1 / n2)^2; that factor is left out, as
-    /// in the lecture, because a path that enters a closed object leaves it again and the factors cancel.
+    /// The (n1 / n2)^2: a refracted beam is squeezed into a narrower cone (n1 sin theta1 = n2 sin theta2), so the
+    /// radiance seen along the eye's path is 1 / 2.25 of what is behind the surface where that path enters glass
+    /// of ior 1.5, and 2.25 times it where the path leaves. The slide leaves the factor out, because on a closed
+    /// object (a sphere, a box, a closed mesh) a path that brings light enters and leaves, and the factors cancel;
+    /// on an open one (a single pane, an open mesh) they do not, and Mitsuba 3 (its dielectric's
+    /// <c>eta_ti^2</c> in radiance mode) darkens what is seen through it by that factor. So do the kernels here.
     /// </remarks>
-    public static Ray ThroughDielectric(in Ray hit, Material material, ref Rng rng)
+    public static Ray ThroughDielectric(in Ray hit, Material material, ref Rng rng, out float weight)
     {
         bool entering = !hit.backFacing;
         float n1 = entering ? 1f : material.ior, n2 = entering ? material.ior : 1f;
@@ -30,7 +36,12 @@ public static class Scattering
         float reflectance = Fresnel(cosI, n1, n2);
         Vector3 I = hit.I;
         if (rng.RandomFloat() >= reflectance && Refract(hit.D, hit.N, n1, n2, out Vector3 T))
+        {
+            float ratio = n1 / n2;
+            weight = ratio * ratio;
             return new Ray(I + T * EPSILON, T);
+        }
+        weight = 1f;
         Vector3 R = Reflect(hit.D, hit.N);
         return new Ray(I + R * EPSILON, R);
     }
