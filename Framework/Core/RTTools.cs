@@ -16,6 +16,24 @@ public static class RTTools
     /// <summary>How far a new ray starts from the surface it leaves, so it does not hit that surface again.</summary>
     public const float EPSILON = 1e-4f;
 
+    /// <summary>
+    /// <see cref="EPSILON"/> where the coordinates are as large as at <paramref name="P"/>: EPSILON times the larger of 1
+    /// and P's largest coordinate, so the same as EPSILON within the unit cube.
+    /// </summary>
+    /// <remarks>
+    /// A hit point is computed to within a few float steps of its coordinates, and a float step grows with the
+    /// number: at 1000 it is 6e-5, close to EPSILON itself. A fixed offset then lets a ray leaving a surface far
+    /// from the origin hit that surface again (shadow acne): a scene built in millimetres, like the original
+    /// Cornell box's 555 units, came out with dark bands and half its light. Mitsuba scales its offset likewise
+    /// (by 1 + the largest coordinate). The framework's kernels start new rays at <c>I + R * EpsilonAt(I)</c>
+    /// where the slides write <c>I + R * EPSILON</c>.
+    /// </remarks>
+    public static float EpsilonAt(Vector3 P)
+    {
+        Vector3 a = Vector3.Abs(P);
+        return EPSILON * MathF.Max(1f, MathF.Max(a.X, MathF.Max(a.Y, a.Z)));
+    }
+
     /// <summary>A colour with no energy: the slides' <c>BLACK</c>.</summary>
     public static readonly Vector3 BLACK = Vector3.Zero;
 

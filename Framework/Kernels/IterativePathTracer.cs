@@ -48,7 +48,8 @@ public class IterativePathTracer(Scene scene) : Kernel(scene)
             Vector3 R = DiffuseReflection(ray.N, ref rng);
             // BRDF (albedo / pi) times cos_i over the density 1 / (2 pi); the albedo is already in the throughput.
             throughput *= 2.0f * Vector3.Dot(ray.N, R);
-            ray = new Ray(ray.I + R * EPSILON, R);
+            Vector3 I = ray.I;
+            ray = new Ray(I + R * EpsilonAt(I), R);
         }
         return radiance;
     }

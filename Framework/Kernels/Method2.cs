@@ -35,7 +35,9 @@ public class Method2(Scene scene) : DirectLightKernel(scene)
         float cos_i = Vector3.Dot(L, ray.N);
         if ((cos_o <= 0) || (cos_i <= 0)) return BLACK;
         // light is not behind surface point, trace shadow ray (IsOccluded: Intersect that stops at the first hit)
-        Ray r = new Ray(I + EPSILON * L, L, dist - 2 * EPSILON);
+        // (EPSILON on the slide; the offset grows with the coordinates, see EpsilonAt: at either end of the shadow ray)
+        float epsilon = MathF.Max(EpsilonAt(I), EpsilonAt(light.P));
+        Ray r = new Ray(I + epsilon * L, L, dist - 2 * epsilon);
         if (Scene.IsOccluded(r)) return Vector3.Zero;
         // light is visible (V(p,p')=1); calculate transport
         Vector3 BRDF = material.diffuse * INVPI;
@@ -46,7 +48,8 @@ public class Method2(Scene scene) : DirectLightKernel(scene)
     private Vector3 EnvironmentLight(in Ray ray, Material material, ref Rng rng)
     {
         Vector3 R = DiffuseReflection(ray.N, ref rng);
-        Ray toSky = new Ray(ray.I + R * EPSILON, R);
+        Vector3 I = ray.I;
+        Ray toSky = new Ray(I + R * EpsilonAt(I), R);
         if (Scene.IsOccluded(toSky)) return BLACK;
         return 2.0f * PI * material.diffuse * INVPI * Scene.environment * Vector3.Dot(R, ray.N);
     }

@@ -80,7 +80,7 @@ public class PathTracer(Scene scene) : Kernel(scene)
         // continue in random direction
         Vector3 I = ray.I;
         Vector3 R = DiffuseReflection(ray.N, ref rng);
-        Ray newRay = new Ray(I + R * EPSILON, R);
+        Ray newRay = new Ray(I + R * EpsilonAt(I), R);
         // update throughput
         Vector3 BRDF = material.albedo / PI;
         // The slide's Ei = Sample(newRay) * dot(N, R) and PI * 2 * BRDF * Ei, with every factor but the

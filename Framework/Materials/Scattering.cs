@@ -9,8 +9,8 @@ public static class Scattering
     /// <summary>The mirror ray from the hit of <paramref name="hit"/> (slide 37: <c>Ray r(I, Reflect(N))</c>).</summary>
     public static Ray Reflected(in Ray hit)
     {
-        Vector3 R = Reflect(hit.D, hit.N);
-        return new Ray(hit.I + R * EPSILON, R);
+        Vector3 I = hit.I, R = Reflect(hit.D, hit.N);
+        return new Ray(I + R * EpsilonAt(I), R);
     }
 
     /// <summary>
@@ -39,10 +39,10 @@ public static class Scattering
         {
             float ratio = n1 / n2;
             weight = ratio * ratio;
-            return new Ray(I + T * EPSILON, T);
+            return new Ray(I + T * EpsilonAt(I), T);
         }
         weight = 1f;
         Vector3 R = Reflect(hit.D, hit.N);
-        return new Ray(I + R * EPSILON, R);
+        return new Ray(I + R * EpsilonAt(I), R);
     }
 }

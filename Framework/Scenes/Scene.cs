@@ -94,7 +94,9 @@ public sealed class Scene
             Intersect(ref probe);
             if (!probe.Hit) return !HideEnvironment;
             if (!materials[probe.objIdx].isLight) return true;
-            ray = new Ray(probe.I + RTTools.EPSILON * ray.D, ray.D, ray.t - probe.t - RTTools.EPSILON);
+            Vector3 I = probe.I;
+            float epsilon = RTTools.EpsilonAt(I);
+            ray = new Ray(I + epsilon * ray.D, ray.D, ray.t - probe.t - epsilon);
         }
         return false;
     }
