@@ -9,7 +9,8 @@ namespace PathTracing.Scenes.Wavefront;
 /// indices count back from the last vertex). Groups, objects, smoothing groups and materials carry nothing
 /// the framework uses and are skipped. Normals follow Mitsuba's <c>obj</c> shape: with
 /// <c>face_normals</c> every triangle is flat; otherwise the file's <c>vn</c>, or, where a face gives none,
-/// angle-weighted vertex normals (<see cref="VertexNormals"/>).
+/// angle-weighted vertex normals (<see cref="VertexNormals"/>) over the faces that share the position and
+/// texture coordinate (a seam of texture coordinates is a crease, as in Mitsuba).
 /// </summary>
 public static class ObjLoader
 {
@@ -52,11 +53,11 @@ public static class ObjLoader
         var positions = new List<Vector3>();
         var normals = new List<Vector3>();
         int texCoords = 0;
-        // One corner of a triangle: the position and the file's normal (-1: none) it uses.
-        var corners = new List<(int V, int N)>();
+        // One corner of a triangle: the position, texture coordinate and file's normal (-1: none) it uses.
+        var corners = new List<Corner>();
         int triangles = 0;
         var unknown = new HashSet<string>(StringComparer.Ordinal);
-        var polygon = new List<(int V, int N)>();
+        var polygon = new List<Corner>();
         int lineNumber = 0;
         foreach (ReadOnlySpan<char> rawLine in text.AsSpan().EnumerateLines())
         {
@@ -118,11 +119,19 @@ public static class ObjLoader
         return Build(positions, normals, corners, faceNormals, Path.GetFileName(file));
     }
 
+    /// <summary>A face's corner: 0-based indices of its position, texture coordinate and normal in the file (-1: none given).</summary>
+    private readonly record struct Corner(int V, int T, int N);
+
     /// <summary>
-    /// Makes the mesh's vertex arrays: one vertex per distinct (position, normal) pair, so a position whose
-    /// corners have different normals is split into several vertices.
+    /// Makes the mesh's vertex arrays: one vertex per distinct (position, texture coordinate, normal) triple, as
+    /// Mitsuba's <c>obj</c> shape makes them, so a position whose corners differ in either is split into several vertices.
     /// </summary>
-    private static Mesh Build(List<Vector3> positions, List<Vector3> fileNormals, List<(int V, int N)> corners, bool faceNormals, string name)
+    /// <remarks>
+    /// Where the file gives no normal, the vertex's normal is computed (<see cref="VertexNormals"/>) over the faces that
+    /// share that vertex, as Mitsuba recomputes them after splitting: across a seam of texture coordinates (a cube
+    /// whose every face has its own) the faces are not smoothed together, and each keeps its own flat normal.
+    /// </remarks>
+    private static Mesh Build(List<Vector3> positions, List<Vector3> fileNormals, List<Corner> corners, bool faceNormals, string name)
     {
         var indices = new int[corners.Count];
         if (faceNormals)
@@ -146,25 +155,15 @@ public static class ObjLoader
         // order of its corners: a triangle wound against its normals is turned to agree with them.
         for (int t = 0; t + 2 < corners.Count; t += 3)
         {
-            (int V, int N) a = corners[t], b = corners[t + 1], c = corners[t + 2];
+            Corner a = corners[t], b = corners[t + 1], c = corners[t + 2];
             if (a.N < 0 && b.N < 0 && c.N < 0) continue;
             Vector3 shading = (a.N >= 0 ? fileNormals[a.N] : Vector3.Zero) + (b.N >= 0 ? fileNormals[b.N] : Vector3.Zero)
                 + (c.N >= 0 ? fileNormals[c.N] : Vector3.Zero);
             Vector3 winding = Vector3.Cross(positions[b.V] - positions[a.V], positions[c.V] - positions[a.V]);
             if (Vector3.Dot(shading, winding) < 0) (corners[t + 1], corners[t + 2]) = (c, b);
         }
-        Vector3[]? computed = null;
-        foreach (var corner in corners)
-        {
-            if (corner.N < 0)
-            {
-                computed = VertexNormals.AngleWeighted(positions, corners.Select(c => c.V).ToArray());
-                break;
-            }
-        }
-        var vertexOf = new Dictionary<(int, int), int>();
+        var vertexOf = new Dictionary<Corner, int>();
         var meshPositions = new List<Vector3>();
-        var meshNormals = new List<Vector3>();
         for (int i = 0; i < corners.Count; i++)
         {
             if (!vertexOf.TryGetValue(corners[i], out int index))
@@ -172,10 +171,13 @@ public static class ObjLoader
                 index = meshPositions.Count;
                 vertexOf[corners[i]] = index;
                 meshPositions.Add(positions[corners[i].V]);
-                meshNormals.Add(corners[i].N >= 0 ? fileNormals[corners[i].N] : computed![corners[i].V]);
             }
             indices[i] = index;
         }
+        Vector3[]? computed = corners.Exists(c => c.N < 0) ? VertexNormals.AngleWeighted(meshPositions, indices) : null;
+        var meshNormals = new List<Vector3>(meshPositions.Count);
+        foreach ((Corner corner, int index) in vertexOf.OrderBy(entry => entry.Value))
+            meshNormals.Add(corner.N >= 0 ? fileNormals[corner.N] : computed![index]);
         return new Mesh(meshPositions, indices, meshNormals, faceNormals: false, name);
     }
 
@@ -195,8 +197,8 @@ public static class ObjLoader
         return value;
     }
 
-    /// <summary>One face corner <c>v</c>, <c>v/vt</c>, <c>v//vn</c> or <c>v/vt/vn</c>, as 0-based position and normal (-1: none) indices.</summary>
-    private static (int V, int N) ReadCorner(ReadOnlySpan<char> token, int positionCount, int texCoordCount, int normalCount, string file, int line)
+    /// <summary>One face corner <c>v</c>, <c>v/vt</c>, <c>v//vn</c> or <c>v/vt/vn</c>, as 0-based indices (-1: none).</summary>
+    private static Corner ReadCorner(ReadOnlySpan<char> token, int positionCount, int texCoordCount, int normalCount, string file, int line)
     {
         int firstSlash = token.IndexOf('/');
         ReadOnlySpan<char> v = firstSlash < 0 ? token : token[..firstSlash];
@@ -210,9 +212,9 @@ public static class ObjLoader
             if (vn.IndexOf('/') >= 0) throw new SceneLoadException(file, line, $"face corner '{Shorten(token)}' has too many '/'");
         }
         int position = Index(v, positionCount, "vertex", token, file, line);
-        if (!vt.IsEmpty) Index(vt, texCoordCount, "texture coordinate", token, file, line);
+        int texCoord = vt.IsEmpty ? -1 : Index(vt, texCoordCount, "texture coordinate", token, file, line);
         int normal = vn.IsEmpty ? -1 : Index(vn, normalCount, "normal", token, file, line);
-        return (position, normal);
+        return new Corner(position, texCoord, normal);
     }
 
     private static int Index(ReadOnlySpan<char> text, int count, string what, ReadOnlySpan<char> token, string file, int line)

@@ -129,6 +129,39 @@ public sealed class ObjLoaderTests
         Assert.Equal(mesh.Indices[0], mesh.Indices[3]); // one position, one computed normal: not split
     }
 
+    /// <summary>
+    /// Mitsuba splits vertices by position and texture coordinate before it computes normals, so faces that meet along a
+    /// seam of texture coordinates are not smoothed together. A cube whose every face has its own four texture
+    /// coordinates (as exporters write one) is then flat: each corner's normal is its face's. Without the texture
+    /// coordinates the same cube is smooth, each corner's normal along the cube's diagonal.
+    /// </summary>
+    [Theory]
+    [InlineData(true)]
+    [InlineData(false)]
+    public void Computed_normals_do_not_smooth_across_a_seam_of_texture_coordinates(bool withTexCoords)
+    {
+        var obj = new System.Text.StringBuilder();
+        for (int i = 0; i < 8; i++) obj.Append($"v {2 * (i & 1) - 1} {2 * ((i >> 1) & 1) - 1} {2 * (i >> 2) - 1}\n");
+        // Outward-wound faces -x, +x, -y, +y, -z, +z, with texture coordinates 4f + 1 .. 4f + 4 for face f.
+        int[][] faces = [[0, 4, 6, 2], [1, 3, 7, 5], [0, 1, 5, 4], [2, 6, 7, 3], [0, 2, 3, 1], [4, 5, 7, 6]];
+        for (int t = 0; t < 4 * faces.Length; t++) obj.Append($"vt {t % 2} {t / 2 % 2}\n");
+        for (int f = 0; f < faces.Length; f++)
+            obj.Append("f " + string.Join(' ', faces[f].Select((v, k) => withTexCoords ? $"{v + 1}/{4 * f + k + 1}" : $"{v + 1}")) + "\n");
+        Mesh mesh = Parse(obj.ToString());
+        for (int t = 0; t < mesh.TriangleCount; t++)
+        {
+            Vector3 a = mesh.Positions[mesh.Indices[3 * t]], b = mesh.Positions[mesh.Indices[3 * t + 1]], c = mesh.Positions[mesh.Indices[3 * t + 2]];
+            Vector3 face = Vector3.Normalize(Vector3.Cross(b - a, c - a));
+            for (int k = 0; k < 3; k++)
+            {
+                int vertex = mesh.Indices[3 * t + k];
+                Vector3 expected = withTexCoords ? face : Vector3.Normalize(mesh.Positions[vertex]);
+                Assert.True(Vector3.Distance(expected, mesh.Normals![vertex]) < 1e-5f, $"triangle {t} corner {k}: expected {expected}, got {mesh.Normals[vertex]}");
+            }
+        }
+        Assert.Equal(withTexCoords ? 24 : 8, mesh.Positions.Count);
+    }
+
     [Fact]
     public void Bad_lines_fail_with_the_line_number()
     {
