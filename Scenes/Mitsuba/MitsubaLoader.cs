@@ -77,7 +77,7 @@ public static class MitsubaLoader
         private readonly MitsubaContext context = new(path);
         private readonly Dictionary<XElement, Material> materials = new();
         private readonly HashSet<XElement> building = new();
-        private readonly Dictionary<(string, bool), Mesh> meshes = new();
+        private readonly Dictionary<(string, bool, Matrix4x4), Mesh> meshes = new();
 
         public Scene Build(XDocument document)
         {
@@ -612,12 +612,12 @@ public static class MitsubaLoader
                 throw context.Error(plugin.Element, "an obj's to_world must be invertible (it flattens the mesh)");
             // For an included file, failing its own folder, beside the scene (where Mitsuba looks).
             string file = FindFile(plugin.Element, filename, "OBJ", orBesideScene: true);
-            if (!meshes.TryGetValue((file, faceNormals), out Mesh? mesh))
+            // Placed as it is read, as Mitsuba does (see ObjLoader.Load): the same file under another to_world is read again.
+            if (!meshes.TryGetValue((file, faceNormals, toWorld), out Mesh? placed))
             {
-                mesh = ObjLoader.Load(file, faceNormals, context.Warnings);
-                meshes[(file, faceNormals)] = mesh;
+                placed = ObjLoader.Load(file, faceNormals, toWorld, context.Warnings);
+                meshes[(file, faceNormals, toWorld)] = placed;
             }
-            Mesh placed = mesh.Transformed(toWorld);
             return FlipNormals(plugin) ? placed.Flipped() : placed;
         }
     }

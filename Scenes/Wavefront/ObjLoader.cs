@@ -21,7 +21,17 @@ public static class ObjLoader
     private const int MaxFileCharacters = 1 << 28;
 
     /// <summary>Loads <paramref name="path"/>; any problem is a <see cref="SceneLoadException"/> naming the file and line.</summary>
-    public static Mesh Load(string path, bool faceNormals, List<string>? warnings = null)
+    public static Mesh Load(string path, bool faceNormals, List<string>? warnings = null) => Load(path, faceNormals, Matrix4x4.Identity, warnings);
+
+    /// <summary>
+    /// Loads <paramref name="path"/> placed by <paramref name="toWorld"/>, as Mitsuba's <c>obj</c> shape reads it: each
+    /// position is moved as it is read, and normals the file lacks are computed from the moved positions, not moved
+    /// after. Under a non-uniform scale the two differ (the angles between edges change); under a mirroring transform a
+    /// triangle's corners keep their order, so its winding, and with it the front of a flat or computed normal, turns
+    /// inside out, as in Mitsuba 3.9.1, the version of the reference images (later versions turn the winding back).
+    /// The file's own normals move as normals do and give the front, so a mirrored mesh with them still faces out.
+    /// </summary>
+    public static Mesh Load(string path, bool faceNormals, Matrix4x4 toWorld, List<string>? warnings = null)
     {
         string text;
         try
@@ -44,12 +54,24 @@ public static class ObjLoader
         {
             throw new SceneLoadException(path, 0, $"cannot read the OBJ file: {e.Message}");
         }
-        return Parse(text, path, faceNormals, warnings);
+        return Parse(text, path, faceNormals, warnings, toWorld);
     }
 
     /// <summary>Parses OBJ text; <paramref name="file"/> names it in errors and is the mesh's name.</summary>
-    public static Mesh Parse(string text, string file, bool faceNormals, List<string>? warnings = null)
+    public static Mesh Parse(string text, string file, bool faceNormals, List<string>? warnings = null) =>
+        Parse(text, file, faceNormals, warnings, Matrix4x4.Identity);
+
+    /// <summary>Parses OBJ text placed by <paramref name="toWorld"/> (see <see cref="Load(string, bool, Matrix4x4, List{string}?)"/>).</summary>
+    public static Mesh Parse(string text, string file, bool faceNormals, List<string>? warnings, Matrix4x4 toWorld)
     {
+        bool moved = !toWorld.IsIdentity;
+        Matrix4x4 normalMatrix = Matrix4x4.Identity;
+        if (moved)
+        {
+            if (!Matrix4x4.Invert(toWorld, out Matrix4x4 inverse))
+                throw new SceneLoadException(file, 0, "the mesh's to_world cannot be inverted (it flattens the mesh)");
+            normalMatrix = Matrix4x4.Transpose(inverse);
+        }
         var positions = new List<Vector3>();
         var normals = new List<Vector3>();
         int texCoords = 0;
@@ -73,12 +95,20 @@ public static class ObjLoader
             {
                 case "v":
                     if (positions.Count >= MaxElements) throw new SceneLoadException(file, lineNumber, $"more than {MaxElements} vertices");
-                    positions.Add(ReadVector(ref tokens, file, lineNumber, "vertex position"));
+                    Vector3 p = ReadVector(ref tokens, file, lineNumber, "vertex position");
+                    if (moved)
+                    {
+                        p = Vector3.Transform(p, toWorld);
+                        if (!float.IsFinite(p.X + p.Y + p.Z)) throw new SceneLoadException(file, lineNumber, $"vertex position is {p} once placed by to_world (too large for a float)");
+                    }
+                    positions.Add(p);
                     break;
                 case "vn":
                     if (normals.Count >= MaxElements) throw new SceneLoadException(file, lineNumber, $"more than {MaxElements} normals");
                     Vector3 n = ReadVector(ref tokens, file, lineNumber, "vertex normal");
                     if (!(n.Length() > 0)) throw new SceneLoadException(file, lineNumber, "vertex normal has zero length");
+                    if (moved) n = Vector3.TransformNormal(Vector3.Normalize(n), normalMatrix);
+                    if (!(n.Length() > 0) || !float.IsFinite(n.LengthSquared())) throw new SceneLoadException(file, lineNumber, $"vertex normal is {n} once placed by to_world");
                     normals.Add(Vector3.Normalize(n));
                     break;
                 case "vt":

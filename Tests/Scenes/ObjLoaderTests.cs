@@ -130,6 +130,48 @@ public sealed class ObjLoaderTests
     }
 
     /// <summary>
+    /// Normals the file lacks are computed from the positions once to_world has placed them, as Mitsuba computes them:
+    /// a non-uniform scale changes the angles that weigh them. The geometry of the test above stretched 3 times along
+    /// x: face B's corner at the origin opens from 45 degrees to acos(1 / sqrt 10) = 71.6, face A's stays 90. Scaling
+    /// the normal computed before (0, pi/4, pi/2) as a normal would give another direction.
+    /// </summary>
+    [Fact]
+    public void Computed_normals_are_computed_after_to_world_places_the_positions()
+    {
+        Mesh mesh = ObjLoader.Parse("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nf 1 2 3\nf 1 4 5\n", "test.obj", false, null, Matrix4x4.CreateScale(3, 1, 1));
+        Vector3 n = mesh.Normals![mesh.Indices[0]];
+        Vector3 expected = Vector3.Normalize(new Vector3(0, MathF.Acos(1 / MathF.Sqrt(10)), MathF.PI / 2));
+        Assert.True(Vector3.Distance(expected, n) < 1e-5f, $"expected {expected}, got {n}");
+        Assert.Equal(new Vector3(3, 0, 1), mesh.Positions[mesh.Indices[5]]);
+    }
+
+    /// <summary>
+    /// A mirroring to_world, as Mitsuba 3.9.1 (the references' version) reads an OBJ: the corners keep their order,
+    /// so a flat triangle's front, which its winding gives, is not the mirror image of its front. A triangle in the
+    /// xy-plane facing +z, mirrored in z, still faces +z. With the file's normals, which move as normals (to -z), the
+    /// front is theirs.
+    /// </summary>
+    [Fact]
+    public void A_mirroring_to_world_keeps_the_winding_and_the_file_normals_give_the_front()
+    {
+        Matrix4x4 mirror = Matrix4x4.CreateScale(1, 1, -1);
+        static Vector3 Winding(Mesh mesh)
+        {
+            IReadOnlyList<Vector3> p = mesh.Positions;
+            IReadOnlyList<int> i = mesh.Indices;
+            return Vector3.Normalize(Vector3.Cross(p[i[1]] - p[i[0]], p[i[2]] - p[i[0]]));
+        }
+        Mesh flat = ObjLoader.Parse(Square + "f 1 2 3\n", "test.obj", true, null, mirror);
+        Assert.Equal(Vector3.UnitZ, Winding(flat));
+        Mesh computed = ObjLoader.Parse(Square + "f 1 2 3\n", "test.obj", false, null, mirror);
+        Assert.Equal(Vector3.UnitZ, Winding(computed));
+        Assert.Equal(Vector3.UnitZ, computed.Normals![computed.Indices[0]]);
+        Mesh withNormals = ObjLoader.Parse(Square + "vn 0 0 1\nf 1//1 2//1 3//1\n", "test.obj", false, null, mirror);
+        Assert.Equal(-Vector3.UnitZ, Winding(withNormals));
+        Assert.Equal(-Vector3.UnitZ, withNormals.Normals![withNormals.Indices[0]]);
+    }
+
+    /// <summary>
     /// Mitsuba splits vertices by position and texture coordinate before it computes normals, so faces that meet along a
     /// seam of texture coordinates are not smoothed together. A cube whose every face has its own four texture
     /// coordinates (as exporters write one) is then flat: each corner's normal is its face's. Without the texture
