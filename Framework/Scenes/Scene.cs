@@ -171,28 +171,31 @@ public sealed class Scene
                 ? (info.Inward ? -1 : 1) * Vector3.Normalize(ray.I - bvh.Primitives[ray.primIdx].A)
                 : info.Normal;
             Vector3 shading = geometric;
+            // Where the corners have normals (a smooth mesh), the side that was hit is the interpolated normal's side, as
+            // in Mitsuba, whose one-sided materials and lights answer by the shading frame: near a coarse mesh's outline
+            // a ray can meet a triangle's front where its interpolated normal faces away, and Mitsuba shows black there.
             if (info.CornerNormals >= 0)
             {
                 float w = 1 - ray.u - ray.v;
                 shading = Vector3.Normalize(w * cornerNormals[info.CornerNormals] + ray.u * cornerNormals[info.CornerNormals + 1]
                     + ray.v * cornerNormals[info.CornerNormals + 2]);
             }
-            SetNormal(ref ray, geometric, shading);
+            SetNormal(ref ray, shading);
         }
         else if (planeHit >= 0)
         {
             ray.objIdx = planes[planeHit].objIdx;
             ray.primIdx = -1;
-            SetNormal(ref ray, planes[planeHit].N, planes[planeHit].N);
+            SetNormal(ref ray, planes[planeHit].N);
         }
     }
 
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    private static void SetNormal(ref Ray ray, Vector3 geometric, Vector3 shading)
+    private static void SetNormal(ref Ray ray, Vector3 shading)
     {
-        // Which side was hit is decided by the true surface; the normal the kernels see faces the ray.
+        // The normal the kernels see faces the ray, and backFacing says whether it had to be turned round for that.
         // Written out: Vector3.Dot compiles to dpps, whose latency is most of this method's on the machines measured.
-        ray.backFacing = geometric.X * ray.D.X + geometric.Y * ray.D.Y + geometric.Z * ray.D.Z > 0;
+        ray.backFacing = shading.X * ray.D.X + shading.Y * ray.D.Y + shading.Z * ray.D.Z > 0;
         ray.N = ray.backFacing ? -shading : shading;
     }
 

@@ -234,7 +234,7 @@ public sealed class BvhTests
 
     /// <summary>
     /// The normal <see cref="Scene.Intersect"/> reports for a hit on a mesh triangle, with its arithmetic: the corner normals
-    /// interpolated at the hit's u, v (the flat normal without them), turned to face the ray by the flat normal.
+    /// interpolated at the hit's u, v (the flat normal without them), turned to face the ray.
     /// </summary>
     private static Vector3 ExpectedNormal(in Primitive triangle, Vector3[]? corners, in Ray ray)
     {
@@ -242,7 +242,7 @@ public sealed class BvhTests
         Vector3 flat = Vector3.Cross(triangle.E1, triangle.E2);
         flat /= flat.Length();
         Vector3 shading = corners is null ? flat : Vector3.Normalize((1 - u - v) * corners[0] + u * corners[1] + v * corners[2]);
-        return flat.X * ray.D.X + flat.Y * ray.D.Y + flat.Z * ray.D.Z > 0 ? -shading : shading;
+        return shading.X * ray.D.X + shading.Y * ray.D.Y + shading.Z * ray.D.Z > 0 ? -shading : shading;
     }
 
     /// <summary>A random bumpy grid of <paramref name="n"/> by <paramref name="n"/> quads, two triangles each, turned and placed at random in the unit cube, with a normal per vertex.</summary>

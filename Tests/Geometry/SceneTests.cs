@@ -50,6 +50,30 @@ public class SceneTests
         Assert.Equal(1f, ray.t, 5);
     }
 
+    /// <summary>
+    /// On a smooth mesh the side a ray meets is its interpolated normal's, as Mitsuba's shading frame decides it: a ray
+    /// meeting a triangle's front (by its winding, +z) where the vertex normals lean so far that they face away from it is
+    /// at the back, and a one-sided light shows nothing there; one meeting the triangle's back where they face it is at the front.
+    /// </summary>
+    [Fact]
+    public void On_a_smooth_mesh_the_interpolated_normal_decides_which_side_was_hit()
+    {
+        Vector3 n = Vector3.Normalize(new Vector3(1, 0, 0.2f));
+        var mesh = new Mesh([new(-1, -1, 0), new(1, -1, 0), new(0, 1, 0)], [0, 1, 2], [n, n, n]);
+        var scene = new Scene("leaning normals");
+        int light = scene.Add(mesh, Material.Light(new Vector3(3)));
+        scene.Prepare();
+        foreach ((Vector3 origin, bool back) in new[] { (new Vector3(-1, 0, 1), true), (new Vector3(1, 0, 1), false), (new Vector3(1, 0, -1), false) })
+        {
+            var ray = new Ray(origin, Vector3.Normalize(-origin));
+            scene.Intersect(ref ray);
+            Assert.Equal(light, ray.objIdx);
+            Assert.Equal(back, ray.backFacing);
+            Assert.True(Vector3.Distance(back ? -n : n, ray.N) < 1e-5f, $"N {ray.N} is the interpolated normal, turned to face the ray");
+            Assert.Equal(back ? Vector3.Zero : new Vector3(3), scene.Emittance(ray));
+        }
+    }
+
     [Fact]
     public void An_infinite_plane_is_hit_from_either_side_and_missed_by_parallel_rays()
     {
