@@ -54,15 +54,19 @@ public static class ObjLoader
         {
             throw new SceneLoadException(path, 0, $"cannot read the OBJ file: {e.Message}");
         }
-        return Parse(text, path, faceNormals, warnings, toWorld);
+        return Parse(text, path, faceNormals, toWorld, warnings);
     }
 
     /// <summary>Parses OBJ text; <paramref name="file"/> names it in errors and is the mesh's name.</summary>
     public static Mesh Parse(string text, string file, bool faceNormals, List<string>? warnings = null) =>
-        Parse(text, file, faceNormals, warnings, Matrix4x4.Identity);
+        Parse(text, file, faceNormals, Matrix4x4.Identity, warnings);
 
-    /// <summary>Parses OBJ text placed by <paramref name="toWorld"/> (see <see cref="Load(string, bool, Matrix4x4, List{string}?)"/>).</summary>
-    public static Mesh Parse(string text, string file, bool faceNormals, List<string>? warnings, Matrix4x4 toWorld)
+    /// <summary>
+    /// Parses OBJ text placed by <paramref name="toWorld"/> (see <see cref="Load(string, bool, Matrix4x4, List{string}?)"/>).
+    /// Degenerate triangles are refused as the file gives them: one that only rounds to nothing once placed (a tiny
+    /// triangle far from the origin) is loaded, as Mitsuba loads it, and no ray ever meets it.
+    /// </summary>
+    public static Mesh Parse(string text, string file, bool faceNormals, Matrix4x4 toWorld, List<string>? warnings = null)
     {
         bool moved = !toWorld.IsIdentity;
         Matrix4x4 normalMatrix = Matrix4x4.Identity;
@@ -72,7 +76,9 @@ public static class ObjLoader
                 throw new SceneLoadException(file, 0, "the mesh's to_world cannot be inverted (it flattens the mesh)");
             normalMatrix = Matrix4x4.Transpose(inverse);
         }
+        // As the file gives them (for its errors), and placed by toWorld (for the mesh).
         var positions = new List<Vector3>();
+        var placed = moved ? new List<Vector3>() : positions;
         var normals = new List<Vector3>();
         int texCoords = 0;
         // One corner of a triangle: the position, texture coordinate and file's normal (-1: none) it uses.
@@ -96,12 +102,13 @@ public static class ObjLoader
                 case "v":
                     if (positions.Count >= MaxElements) throw new SceneLoadException(file, lineNumber, $"more than {MaxElements} vertices");
                     Vector3 p = ReadVector(ref tokens, file, lineNumber, "vertex position");
+                    positions.Add(p);
                     if (moved)
                     {
                         p = Vector3.Transform(p, toWorld);
                         if (!float.IsFinite(p.X + p.Y + p.Z)) throw new SceneLoadException(file, lineNumber, $"vertex position is {p} once placed by to_world (too large for a float)");
+                        placed.Add(p);
                     }
-                    positions.Add(p);
                     break;
                 case "vn":
                     if (normals.Count >= MaxElements) throw new SceneLoadException(file, lineNumber, $"more than {MaxElements} normals");
@@ -146,7 +153,7 @@ public static class ObjLoader
             }
         }
         if (triangles == 0) throw new SceneLoadException(file, 0, "the OBJ file has no faces");
-        return Build(positions, normals, corners, faceNormals, Path.GetFileName(file));
+        return Build(placed, normals, corners, faceNormals, Path.GetFileName(file));
     }
 
     /// <summary>A face's corner: 0-based indices of its position, texture coordinate and normal in the file (-1: none given).</summary>

@@ -138,11 +138,25 @@ public sealed class ObjLoaderTests
     [Fact]
     public void Computed_normals_are_computed_after_to_world_places_the_positions()
     {
-        Mesh mesh = ObjLoader.Parse("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nf 1 2 3\nf 1 4 5\n", "test.obj", false, null, Matrix4x4.CreateScale(3, 1, 1));
+        Mesh mesh = ObjLoader.Parse("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nf 1 2 3\nf 1 4 5\n", "test.obj", false, Matrix4x4.CreateScale(3, 1, 1));
         Vector3 n = mesh.Normals![mesh.Indices[0]];
         Vector3 expected = Vector3.Normalize(new Vector3(0, MathF.Acos(1 / MathF.Sqrt(10)), MathF.PI / 2));
         Assert.True(Vector3.Distance(expected, n) < 1e-5f, $"expected {expected}, got {n}");
         Assert.Equal(new Vector3(3, 0, 1), mesh.Positions[mesh.Indices[5]]);
+    }
+
+    /// <summary>
+    /// A triangle is refused as degenerate by the file's own numbers: a tiny one that rounds to nothing only once to_world
+    /// moves it far from the origin (here 1 mm at 100 km) is loaded, as Mitsuba loads it, where a degenerate one in the file fails.
+    /// </summary>
+    [Fact]
+    public void Degenerate_triangles_are_judged_before_to_world_places_them()
+    {
+        const string TinyAndLarge = "v 0 0 0\nv 0.001 0 0\nv 0 0.001 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 4 5\n";
+        Mesh far = ObjLoader.Parse(TinyAndLarge, "test.obj", false, Matrix4x4.CreateTranslation(1e5f, 1e5f, 0));
+        Assert.Equal(2, far.TriangleCount);
+        Assert.Equal(new Vector3(1e5f, 1e5f, 0), far.Positions[far.Indices[0]]);
+        Fails("v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n", 4, "degenerate triangle");
     }
 
     /// <summary>
@@ -161,12 +175,12 @@ public sealed class ObjLoaderTests
             IReadOnlyList<int> i = mesh.Indices;
             return Vector3.Normalize(Vector3.Cross(p[i[1]] - p[i[0]], p[i[2]] - p[i[0]]));
         }
-        Mesh flat = ObjLoader.Parse(Square + "f 1 2 3\n", "test.obj", true, null, mirror);
+        Mesh flat = ObjLoader.Parse(Square + "f 1 2 3\n", "test.obj", true, mirror);
         Assert.Equal(Vector3.UnitZ, Winding(flat));
-        Mesh computed = ObjLoader.Parse(Square + "f 1 2 3\n", "test.obj", false, null, mirror);
+        Mesh computed = ObjLoader.Parse(Square + "f 1 2 3\n", "test.obj", false, mirror);
         Assert.Equal(Vector3.UnitZ, Winding(computed));
         Assert.Equal(Vector3.UnitZ, computed.Normals![computed.Indices[0]]);
-        Mesh withNormals = ObjLoader.Parse(Square + "vn 0 0 1\nf 1//1 2//1 3//1\n", "test.obj", false, null, mirror);
+        Mesh withNormals = ObjLoader.Parse(Square + "vn 0 0 1\nf 1//1 2//1 3//1\n", "test.obj", false, mirror);
         Assert.Equal(-Vector3.UnitZ, Winding(withNormals));
         Assert.Equal(-Vector3.UnitZ, withNormals.Normals![withNormals.Indices[0]]);
     }
