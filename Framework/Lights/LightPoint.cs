@@ -10,7 +10,12 @@ public readonly struct LightPoint
 {
     /// <summary>The point on the light.</summary>
     public readonly Vector3 P;
-    /// <summary>The light's unit normal at <see cref="P"/>, on the side it emits.</summary>
+    /// <summary>
+    /// The light's unit normal at <see cref="P"/>, on the side it emits: the surface's own (a smooth mesh's triangle's, not the
+    /// normal interpolated from its corners, which decides the side a ray meets; the two disagree only for directions within
+    /// the normals' lean of the light's plane, where the light's cosine is small: under 0.2% of Method 2's estimate on the
+    /// 642-vertex icosphere).
+    /// </summary>
     public readonly Vector3 lightNormal;
     /// <summary>The light's whole area: uniform sampling over it has density 1 / LIGHTAREA.</summary>
     public readonly float LIGHTAREA;
