@@ -67,23 +67,17 @@ public sealed class Scene
     public int lightCount => lights.Length;
 
     /// <summary>
-    /// Mitsuba's <c>hide_emitters</c>: the camera does not see the lights. Its rays pass through the lights in front
-    /// of them; the lights still light everything else. The frame renderer applies it (<see cref="PastLights"/>)
-    /// before a kernel gets the camera's ray.
+    /// Mitsuba's <c>hide_emitters</c>: the camera sees neither the lights nor the environment. Its rays pass through
+    /// the lights in front of them, and those that then leave the scene see black; the lights and the environment
+    /// still light everything else. The frame renderer applies it (<see cref="PastLights"/>) before a kernel gets the
+    /// camera's ray.
     /// </summary>
     public bool HideEmitters { get; set; }
 
     /// <summary>
-    /// With <see cref="HideEmitters"/>, whether the camera's rays that leave the scene see black rather than the
-    /// environment. Mitsuba's integrators differ here: <c>direct</c> and <c>volpath</c> hide the environment too,
-    /// <c>path</c> shows it (it leaves such pixels out of the alpha channel only).
-    /// </summary>
-    public bool HideEnvironment { get; set; }
-
-    /// <summary>
     /// For <see cref="HideEmitters"/>: moves a camera ray past the lights it meets before anything else (as Mitsuba
-    /// skips them), and returns false when the camera sees black along it: when it then leaves the scene and
-    /// <see cref="HideEnvironment"/> is set, or passes more lights than any real scene stacks up.
+    /// skips them), and returns false when the camera sees black along it: when it then leaves the scene, or passes
+    /// more lights than any real scene stacks up.
     /// </summary>
     public bool PastLights(ref Ray ray)
     {
@@ -92,7 +86,7 @@ public sealed class Scene
         {
             Ray probe = new(ray.O, ray.D, ray.t);
             Intersect(ref probe);
-            if (!probe.Hit) return !HideEnvironment;
+            if (!probe.Hit) return false;
             if (!materials[probe.objIdx].isLight) return true;
             Vector3 I = probe.I;
             float epsilon = RTTools.EpsilonAt(I);

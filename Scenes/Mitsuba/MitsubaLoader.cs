@@ -214,10 +214,9 @@ public static class MitsubaLoader
             int maxDepth = plugin.Integer("max_depth", -1, -1, int.MaxValue);
             // Mitsuba's path length: 1 sees only emitters, 2 adds direct light, -1 is unlimited. The direct integrator has no depth.
             if (plugin.Type != "direct") scene.MaxDepth = maxDepth;
-            // Mitsuba's hide_emitters: camera rays pass through the lights; where they leave the scene, direct and volpath
-            // show black, path the environment (it clears only the alpha channel there).
+            // Mitsuba's hide_emitters: camera rays pass through the lights, and where they leave the scene they see black
+            // (path.cpp: a ray is "valid" only once it has met a surface, and an invalid one returns 0).
             scene.HideEmitters = plugin.Boolean("hide_emitters", false);
-            scene.HideEnvironment = scene.HideEmitters && plugin.Type != "path";
             plugin.WarnUnused();
             return kernel!;
         }

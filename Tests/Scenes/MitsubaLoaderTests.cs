@@ -288,10 +288,10 @@ public sealed class MitsubaLoaderTests : IDisposable
 
     /// <summary>
     /// hide_emitters, as in Mitsuba: camera rays pass through the lights, while the lights and the sky still light the
-    /// rest; where they leave the scene, <c>direct</c> shows black and <c>path</c> the sky (Mitsuba's path integrator
-    /// clears only the alpha channel there). A white-furnace sphere of albedo 0.5 under a sky of 1 keeps its 0.5 (the
-    /// mean over its pixels within 5 standard errors) on a background of exactly 0 or 1; a light filling the view
-    /// behind which there is nothing comes out exactly 0 or the sky, where it was its own radiance.
+    /// rest; where they leave the scene, both integrators show black (Mitsuba's path integrator returns 0 for a ray that
+    /// has met no surface, path.cpp's valid_ray). A white-furnace sphere of albedo 0.5 under a sky of 1 keeps its 0.5 (the
+    /// mean over its pixels within 5 standard errors) on a background of exactly 0; a light filling the view
+    /// behind which there is nothing comes out exactly 0, where it was its own radiance.
     /// </summary>
     [Theory]
     [InlineData("path", "pathtracer")]
@@ -333,7 +333,7 @@ public sealed class MitsubaLoaderTests : IDisposable
                     hidden.Intersect(ref r);
                     if (r.Hit) corners++;
                 }
-                if (corners == 0) Assert.Equal(integrator == "path" ? Vector3.One : Vector3.Zero, image.Average(x, y));
+                if (corners == 0) Assert.Equal(Vector3.Zero, image.Average(x, y));
                 if (corners < 4) continue;
                 sum += image.Average(x, y).X;
                 variance += image.VarianceOfMean(x, y).X;
@@ -343,8 +343,8 @@ public sealed class MitsubaLoaderTests : IDisposable
         double mean = sum / sphere, error = Math.Sqrt(variance) / sphere;
         Assert.True(Math.Abs(mean - 0.5) <= 5 * error, $"{kernel}: the sphere is {mean:F4}, expected 0.5 (standard error {error:F4})");
         Assert.Equal(Vector3.One, Render(Scene(false, Furnace), 4).Average(0, 0));
-        // A light filling the view, nothing behind it: the camera sees through it, into black or the sky.
-        Assert.Equal(integrator == "path" ? new Vector3(0.25f) : Vector3.Zero, Render(Scene(true, Wall), 4).Average(8, 8));
+        // A light filling the view, nothing behind it: the camera sees through it, into black (not the sky).
+        Assert.Equal(Vector3.Zero, Render(Scene(true, Wall), 4).Average(8, 8));
         Assert.Equal(new Vector3(3), Render(Scene(false, Wall), 4).Average(8, 8));
     }
 
