@@ -29,6 +29,14 @@ public sealed class Camera
     public PixelFilter Filter { get; init; } = PixelFilter.Box;
     /// <summary>True when the image is mirrored left to right (a scene file's sensor whose to_world mirrors, as Mitsuba draws it).</summary>
     public bool Mirrored { get; init; }
+    /// <summary>
+    /// The clipping planes, as distances along the view direction (a scene file's <c>near_clip</c> and <c>far_clip</c>,
+    /// 0.01 and 10,000 unless it says otherwise, as in Mitsuba): a camera ray starts on the near plane and ends on the far
+    /// one, so nothing nearer or farther is seen. 0 and infinity (no clipping) unless set.
+    /// </summary>
+    public float NearClip { get; init; }
+    /// <inheritdoc cref="NearClip"/>
+    public float FarClip { get; init; } = float.PositiveInfinity;
 
     public Camera(Vector3 position, Vector3 target, Vector3 up, float fovDegrees, FovAxis axis = FovAxis.X)
     {
@@ -55,7 +63,7 @@ public sealed class Camera
         Vector3 right = Right, forward = Forward, up = Vector3.Cross(right, forward);
         // On a mirrored image the image's right is the camera's left.
         Vector3 delta = local.X * (Mirrored ? -right : right) + local.Y * up + local.Z * forward;
-        return new Camera(Position + delta, Target + delta, Up, FovDegrees, Axis) { Filter = Filter, Mirrored = Mirrored };
+        return new Camera(Position + delta, Target + delta, Up, FovDegrees, Axis) { Filter = Filter, Mirrored = Mirrored, NearClip = NearClip, FarClip = FarClip };
     }
 
     /// <summary>The camera turned by <paramref name="yawDegrees"/> about its up vector (to the image's right) and <paramref name="pitchDegrees"/> about its right.</summary>
@@ -69,7 +77,7 @@ public sealed class Camera
         Vector3 right = Vector3.Normalize(Vector3.Cross(forward, up));
         Vector3 pitched = Vector3.Transform(forward, Quaternion.CreateFromAxisAngle(right, pitchDegrees * MathF.PI / 180));
         if (MathF.Abs(Vector3.Dot(pitched, up)) < 0.99f) forward = pitched;
-        return new Camera(Position, Position + forward * distance, Up, FovDegrees, Axis) { Filter = Filter, Mirrored = Mirrored };
+        return new Camera(Position, Position + forward * distance, Up, FovDegrees, Axis) { Filter = Filter, Mirrored = Mirrored, NearClip = NearClip, FarClip = FarClip };
     }
 
     /// <summary>The precomputed ray generator for an image of <paramref name="width"/> by <paramref name="height"/> pixels.</summary>
@@ -90,7 +98,7 @@ public sealed class Camera
         Vector3 forward = Forward, right = Right, up = Vector3.Cross(right, forward);
         if (Mirrored) right = -right;
         return new CameraView(Position, forward, right * (2 * tanX / width), up * (-2 * tanY / height),
-            forward - right * tanX + up * tanY, width, height, Filter);
+            forward - right * tanX + up * tanY, width, height, Filter, NearClip, FarClip);
     }
 }
 
@@ -98,14 +106,17 @@ public sealed class Camera
 public readonly struct CameraView
 {
     private readonly Vector3 position, pixelRight, pixelDown, topLeft;
+    private readonly float nearClip, farClip;
     /// <summary>The camera's filter, or null for the box (the commonest case, then a single test per sample).</summary>
     private readonly PixelFilter? filter;
     public readonly int Width, Height;
     public readonly Vector3 Forward;
 
     internal CameraView(Vector3 position, Vector3 forward, Vector3 pixelRight, Vector3 pixelDown, Vector3 topLeft, int width, int height,
-        PixelFilter filter)
+        PixelFilter filter, float nearClip, float farClip)
     {
+        this.nearClip = nearClip;
+        this.farClip = farClip;
         this.filter = filter.IsBox ? null : filter;
         this.position = position;
         Forward = forward;
@@ -121,7 +132,10 @@ public readonly struct CameraView
     {
         Vector3 d = topLeft + x * pixelRight + y * pixelDown;
         // Normalised by hand: Vector3.Normalize's dot product (dpps) is slow on the machines measured.
-        return new(position, d / MathF.Sqrt(d.X * d.X + d.Y * d.Y + d.Z * d.Z), Ray.NoLimit);
+        float length = MathF.Sqrt(d.X * d.X + d.Y * d.Y + d.Z * d.Z);
+        // d is 1 along the view direction, so the clipping planes are nearClip * d and farClip * d away.
+        if (nearClip == 0 && farClip == float.PositiveInfinity) return new(position, d / length, Ray.NoLimit);
+        return new(position + nearClip * d, d / length, farClip == float.PositiveInfinity ? Ray.NoLimit : (farClip - nearClip) * length);
     }
 
     /// <summary>

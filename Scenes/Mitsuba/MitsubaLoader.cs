@@ -274,9 +274,13 @@ public static class MitsubaLoader
             // is measured with); without a sampler, 4 samples per pixel.
             (scene.DefaultWidth, scene.DefaultHeight, scene.DefaultSamplesPerPixel) = (768, 576, 4);
             foreach ((XElement film, _) in plugin.ChildrenOf("film")) filter = Film(film, scene);
+            // Mitsuba's clipping planes, along the view direction: nothing nearer than 0.01 or farther than 10,000 is seen.
+            float near = plugin.Float("near_clip", 1e-2f), far = plugin.Float("far_clip", 1e4f);
+            if (!(near > 0) || !float.IsFinite(near)) throw context.Error(plugin.At("near_clip"), $"near_clip {near} must be a positive distance");
+            if (!(far > near)) throw context.Error(plugin.At(plugin.Has("far_clip") ? "far_clip" : "near_clip"), $"near_clip {near} must be less than far_clip {far}");
             try
             {
-                scene.Camera = new Camera(position, position + forward, up, fov, axis) { Filter = filter, Mirrored = mirrored };
+                scene.Camera = new Camera(position, position + forward, up, fov, axis) { Filter = filter, Mirrored = mirrored, NearClip = near, FarClip = far };
             }
             catch (ArgumentException e)
             {

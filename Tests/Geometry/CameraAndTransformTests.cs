@@ -18,6 +18,29 @@ public class CameraAndTransformTests
         Assert.True(view.Generate(100, 0).D.Y > 0, "the top row looks up");
     }
 
+    /// <summary>
+    /// Clipping planes are distances along the view direction, as Mitsuba's perspective sensor has them: every ray,
+    /// straight ahead or at the image's corner, starts where it crosses the near plane and ends where it crosses the far one.
+    /// Without them a ray starts at the camera and has no end.
+    /// </summary>
+    [Fact]
+    public void A_camera_ray_runs_from_the_near_clipping_plane_to_the_far_one()
+    {
+        var clipped = new Camera(Vector3.Zero, -Vector3.UnitZ, Vector3.UnitY, 90, FovAxis.X) { NearClip = 0.5f, FarClip = 20 };
+        CameraView view = clipped.ForImage(200, 100);
+        foreach ((float x, float y) in new[] { (100f, 50f), (0f, 0f), (200f, 100f), (37f, 81f) })
+        {
+            Ray ray = view.Generate(x, y);
+            Assert.Equal(-0.5f, ray.O.Z, 5);
+            Assert.Equal(-20f, (ray.O + ray.t * ray.D).Z, 3);
+            AssertClose(LookingDownMinusZ.ForImage(200, 100).Generate(x, y).D, ray.D);
+        }
+        Ray plain = LookingDownMinusZ.ForImage(200, 100).Generate(0, 0);
+        Assert.Equal((Vector3.Zero, Ray.NoLimit), (plain.O, plain.t));
+        // The window's moves keep the planes.
+        Assert.Equal((0.5f, 20f), (clipped.Moved(Vector3.UnitX).NearClip, clipped.Turned(10, 5).FarClip));
+    }
+
     [Theory]
     [InlineData(FovAxis.X, 90, 200, 100, 45, 26.5651)]
     [InlineData(FovAxis.Y, 60, 200, 100, 49.1066, 30)]

@@ -99,6 +99,32 @@ public sealed class MitsubaLoaderTests : IDisposable
     /// Without a fov, Mitsuba takes a focal length (50 mm unless given) of a lens on 35 mm film, 36 x 24 mm,
     /// and the angle it sets spans the film's diagonal; a file that gives both is refused, as Mitsuba refuses it.
     /// </summary>
+    /// <summary>
+    /// Mitsuba's clipping planes: 0.01 and 10,000 along the view direction unless the sensor sets near_clip and far_clip, so
+    /// a wall 20,000 away is not seen and the environment is; near_clip must be positive and below far_clip.
+    /// </summary>
+    [Fact]
+    public void The_sensor_clips_as_Mitsubas_does_by_default_and_as_told()
+    {
+        Camera byDefault = Load("""<sensor type="perspective"><float name="fov" value="40"/></sensor>""").Camera;
+        Assert.Equal((1e-2f, 1e4f), (byDefault.NearClip, byDefault.FarClip));
+        Camera told = Load("""<sensor type="perspective"><float name="fov" value="40"/><float name="near_clip" value="2"/><float name="far_clip" value="5"/></sensor>""").Camera;
+        Assert.Equal((2f, 5f), (told.NearClip, told.FarClip));
+        Scene far = Load("""
+            <sensor type="perspective"><float name="fov" value="20"/>
+              <film type="hdrfilm"><integer name="width" value="4"/><integer name="height" value="4"/><rfilter type="box"/></film></sensor>
+            <emitter type="constant"><rgb name="radiance" value="1"/></emitter>
+            <shape type="rectangle"><transform name="to_world"><scale value="50000"/><translate z="20000"/></transform>
+              <bsdf type="twosided"><bsdf type="diffuse"><rgb name="reflectance" value="0"/></bsdf></bsdf></shape>
+            """);
+        Assert.Equal(Vector3.One, FrameRenderer.Render(KernelRegistry.Create("pathtracer", far), far.Camera, 4, 4, 4, seed: 1).Average(2, 2));
+        Fails("""<sensor type="perspective"><float name="fov" value="40"/><float name="near_clip" value="0"/></sensor>""", 2, "near_clip 0 must be a positive distance");
+        Fails("""
+            <sensor type="perspective"><float name="fov" value="40"/>
+              <float name="far_clip" value="0.001"/></sensor>
+            """, 3, "must be less than far_clip");
+    }
+
     [Fact]
     public void Without_a_fov_the_focal_length_sets_the_diagonal_angle_as_Mitsuba_does()
     {
