@@ -550,7 +550,12 @@ public static class MitsubaLoader
             return new Box(plugin.Transform("to_world"), inward: FlipNormals(plugin));
         }
 
-        /// <summary>A sphere of <c>center</c> and <c>radius</c>, moved by a <c>to_world</c> that may only rotate, scale uniformly and translate.</summary>
+        /// <summary>
+        /// A sphere of <c>center</c> and <c>radius</c>, moved by <c>to_world</c>. One that does more than rotate, scale uniformly
+        /// and translate (a non-uniform scale, a shear, or a rotation about an axis that is not of unit length, which
+        /// Mitsuba does not normalise) gets a warning, and the sphere Mitsuba 3.9.1 then makes: centred where to_world
+        /// puts the centre, of the radius to_world gives the x axis (its sphere.cpp: the norm of to_world * (radius, 0, 0)).
+        /// </summary>
         private Shape Sphere(MitsubaPlugin plugin)
         {
             Vector3 center = plugin.Point("center", Vector3.Zero);
@@ -567,8 +572,10 @@ public static class MitsubaLoader
                 && MathF.Abs(y.Length() - scale) <= tolerance * scale && MathF.Abs(z.Length() - scale) <= tolerance * scale
                 && MathF.Abs(Vector3.Dot(x, y)) <= tolerance * scale * scale && MathF.Abs(Vector3.Dot(y, z)) <= tolerance * scale * scale
                 && MathF.Abs(Vector3.Dot(z, x)) <= tolerance * scale * scale;
+            if (!(scale > 0) || !float.IsFinite(scale))
+                throw context.Error(plugin.Element, "a sphere's to_world shrinks its x axis to nothing (degenerate sphere)");
             if (!similar)
-                throw context.Error(plugin.Element, "a sphere's to_world may only scale uniformly, rotate and translate (a sphere stays a sphere)");
+                context.Warn(plugin.Element, $"a sphere's to_world should only scale uniformly, rotate and translate; as Mitsuba does, the sphere keeps the radius along its x axis ({radius * scale:G5})");
             // As in Mitsuba, a mirroring to_world turns the sphere inside out, and flip_normals turns it back.
             return new PathTracing.Sphere(Vector3.Transform(center, m), radius * scale, inward: FlipNormals(plugin) ^ (m.GetDeterminant() < 0) ^ mirrored);
         }
