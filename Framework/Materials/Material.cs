@@ -25,6 +25,11 @@ public sealed class Material
     public bool twoSided { get; init; } = true;
     /// <summary>A name for the window's readout and for error messages.</summary>
     public string Name { get; init; } = "material";
+    /// <summary>
+    /// What the surface's back is made of where it is not this (Mitsuba's <c>twosided</c> with two BSDFs, front and back):
+    /// <see cref="Scene.GetMaterial(in Ray)"/> gives it for a ray that meets the back. Null: this material on both sides.
+    /// </summary>
+    public Material? back { get; init; }
 
     /// <summary>The diffuse colour under the name slide 21 uses (<c>material.diffuse * INVPI</c>).</summary>
     public Vector3 diffuse => albedo;
@@ -50,8 +55,9 @@ public sealed class Material
     }
 
     /// <summary>A copy with the given properties changed (a scene file's two-sided wrapper, a light with a bsdf).</summary>
-    public Material With(Vector3? emittance = null, bool? twoSided = null, string? name = null) => new()
+    public Material With(Vector3? emittance = null, bool? twoSided = null, string? name = null, Material? back = null) => new()
     {
+        back = back ?? this.back,
         albedo = albedo,
         emittance = emittance ?? this.emittance,
         reflectivity = reflectivity,
@@ -87,6 +93,13 @@ public sealed class Material
             throw new ArgumentException($"material '{Name}': reflectivity {reflectivity} and refractivity {refractivity} must be probabilities adding up to at most 1");
         if (!(ior > 0) || !float.IsFinite(ior))
             throw new ArgumentException($"material '{Name}': index of refraction {ior} must be positive");
+        if (back is not null)
+        {
+            back.Validate();
+            if (back.isLight) throw new ArgumentException($"material '{Name}': its back '{back.Name}' cannot emit (a light emits from its front)");
+            if (back.back is not null) throw new ArgumentException($"material '{Name}': its back '{back.Name}' has a back of its own");
+            if (!back.twoSided) throw new ArgumentException($"material '{Name}': its back '{back.Name}' must be two-sided (it is met from behind)");
+        }
     }
 
     private static bool IsFinite(Vector3 v) => float.IsFinite(v.X) && float.IsFinite(v.Y) && float.IsFinite(v.Z);

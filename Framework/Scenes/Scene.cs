@@ -210,9 +210,15 @@ public sealed class Scene
     private float PlaneDistance(int i, in Ray ray) =>
         -(Vector3.Dot(planes[i].N, ray.O) + planes[i].d) / Vector3.Dot(planes[i].N, ray.D);
 
-    /// <summary>The material of the object a ray hit (the ray must have hit something).</summary>
+    /// <summary>The material of the object a ray hit, on the side it hit: its <see cref="Material.back"/> behind, where it has one (the ray must have hit something).</summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    public Material GetMaterial(in Ray ray) => materials[ray.objIdx];
+    public Material GetMaterial(in Ray ray)
+    {
+        // The front's material first and the back's only where there is one: then the load waits for objIdx only, not
+        // also for backFacing, which waits for the normal (an index by both was 3% slower on cornell's path tracer).
+        Material material = materials[ray.objIdx];
+        return material.back is not null && ray.backFacing ? material.back : material;
+    }
 
     /// <summary>The material of object <paramref name="objIdx"/>.</summary>
     public Material GetMaterial(int objIdx) => materials[objIdx];

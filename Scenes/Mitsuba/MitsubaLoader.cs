@@ -391,9 +391,18 @@ public static class MitsubaLoader
                 case "twosided":
                     plugin.CheckChildren("bsdf");
                     var nested = plugin.ChildrenOf("bsdf");
-                    if (nested.Count != 1)
-                        throw context.Error(element, $"twosided needs exactly one nested <bsdf>, found {nested.Count}");
+                    if (nested.Count is not (1 or 2))
+                        throw context.Error(element, $"twosided needs one nested <bsdf> (both sides) or two (front, back), found {nested.Count}");
                     material = Material(nested[0].Target).With(twoSided: true, name: name);
+                    if (nested.Count == 2)
+                    {
+                        // As Mitsuba's twosided: the second is the back, which meets a ray there as if it were its front.
+                        Material back = Material(nested[1].Target);
+                        if (back.refractivity > 0 || material.refractivity > 0)
+                            throw context.Error(nested[back.refractivity > 0 ? 1 : 0].Target, "a dielectric in a twosided with two sides is not supported (twosided wraps reflecting BSDFs: diffuse, conductor)");
+                        if (back.back is not null) throw context.Error(nested[1].Target, "the back of a twosided cannot be a twosided with two sides itself");
+                        material = material.With(back: back.With(twoSided: true));
+                    }
                     break;
                 default:
                     throw UnsupportedType(context, plugin, "diffuse", "conductor", "dielectric", "twosided");

@@ -504,7 +504,49 @@ public sealed class MitsubaLoaderTests : IDisposable
         Assert.Equal(new Vector3(0.2f, 0.4f, 0.8f), scene.Objects[0].Material.albedo);
         Assert.Same(scene.Objects[0].Material, scene.Objects[1].Material);
         Fails("""<bsdf type="twosided" id="loop"><ref id="loop"/></bsdf>""", 2, "contains itself");
-        Fails("""<bsdf type="twosided"></bsdf>""", 2, "exactly one nested <bsdf>");
+        Fails("""<bsdf type="twosided"></bsdf>""", 2, "one nested <bsdf> (both sides) or two (front, back), found 0");
+    }
+
+    /// <summary>
+    /// Mitsuba's twosided with two BSDFs: the first is the front, the second the back. A rectangle of albedo 0.8 in front
+    /// and 0.2 behind, alone under a sky of 1, shows each side as its albedo (a plane sees only the sky): within 4 standard
+    /// errors of the pooled mean over the image, from the front and from behind. A rectangle's back with one BSDF is the same as its front.
+    /// </summary>
+    [Fact]
+    public void Twosided_with_two_bsdfs_has_the_first_in_front_and_the_second_behind()
+    {
+        Scene Seen(float z) => Load($$"""
+            <sensor type="perspective"><float name="fov" value="20"/>
+              <transform name="to_world"><lookat origin="0, 0, {{z}}" target="0, 0, 0" up="0, 1, 0"/></transform>
+              <film type="hdrfilm"><integer name="width" value="8"/><integer name="height" value="8"/><rfilter type="box"/></film></sensor>
+            <emitter type="constant"><rgb name="radiance" value="1"/></emitter>
+            <shape type="rectangle"><transform name="to_world"><scale value="10"/></transform>
+              <bsdf type="twosided">
+                <bsdf type="diffuse"><rgb name="reflectance" value="0.8"/></bsdf>
+                <bsdf type="diffuse"><rgb name="reflectance" value="0.2"/></bsdf>
+              </bsdf></shape>
+            """);
+        foreach ((float z, float albedo) in new[] { (5f, 0.8f), (-5f, 0.2f) })
+        {
+            Scene scene = Seen(z);
+            Assert.Equal((0.8f, 0.2f), (scene.Objects[0].Material.albedo.X, scene.Objects[0].Material.back!.albedo.X));
+            foreach (string kernel in new[] { "pathtracer", "method2" })
+            {
+                Accumulator image = FrameRenderer.Render(KernelRegistry.Create(kernel, scene), scene.Camera, 8, 8, 256, seed: 2);
+                double sum = 0, variance = 0;
+                for (int y = 0; y < 8; y++)
+                    for (int x = 0; x < 8; x++)
+                        (sum, variance) = (sum + image.Average(x, y).X, variance + image.VarianceOfMean(x, y).X);
+                double mean = sum / 64, z4 = (mean - albedo) / (Math.Sqrt(variance) / 64);
+                Assert.True(Math.Abs(z4) < 4, $"{kernel}, seen from z = {z}: {mean:F4}, expected {albedo} ({z4:F1} standard errors)");
+            }
+        }
+        Assert.Null(Only(Load("""<shape type="rectangle"><bsdf type="twosided"><bsdf type="diffuse"/></bsdf></shape>""")).Material.back);
+        Fails("""
+            <shape type="rectangle"><bsdf type="twosided"><bsdf type="diffuse"/>
+              <bsdf type="dielectric"/></bsdf></shape>
+            """, 3, "a dielectric in a twosided with two sides is not supported");
+        Fails("""<bsdf type="twosided"><bsdf type="diffuse"/><bsdf type="diffuse"/><bsdf type="diffuse"/></bsdf>""", 2, "found 3");
     }
 
     [Fact]
