@@ -49,7 +49,8 @@ internal sealed class MitsubaContext(string file)
     public void AddDefault(XElement element)
     {
         string name = RawAttribute(element, "name") ?? throw Error(element, "<default> needs a 'name' attribute");
-        string value = RawAttribute(element, "value") ?? throw Error(element, "<default> needs a 'value' attribute");
+        // Its value may use the defaults before it, as Mitsuba substitutes every attribute, a default's too.
+        string value = Attribute(element, "value") ?? throw Error(element, "<default> needs a 'value' attribute");
         // As in Mitsuba, the first value of a name stands (so an earlier one overrides a later one).
         if (!defaults.TryAdd(name, value)) Warn(element, $"default parameter '{name}' is given twice; the first value, \"{Shorten(defaults[name])}\", stands");
     }

@@ -85,7 +85,8 @@ public static class MitsubaLoader
             if (root.Name.LocalName != "scene") throw context.Error(root, $"the root element is <{MitsubaContext.Shorten(root.Name.LocalName)}>, expected <scene>");
             CheckVersion(root);
             ExpandIncludes(root, 0);
-            foreach (XElement e in root.Elements("default")) context.AddDefault(e);
+            // Anywhere in the file, as Mitsuba reads them, in document order (a default's value may use an earlier one).
+            foreach (XElement e in root.Descendants("default")) context.AddDefault(e);
             foreach (XElement e in root.Descendants())
                 if (e.Attribute("id") is not null && MitsubaPlugin.ObjectTags.Contains(e.Name.LocalName) && e.Name.LocalName != "ref")
                     context.AddId(e);
@@ -121,6 +122,10 @@ public static class MitsubaLoader
                     case "ref":
                         context.Resolve(element, null);
                         context.Warn(element, "a <ref> directly inside <scene> adds nothing; ignored");
+                        break;
+                    case "film" or "sampler":
+                        // Mitsuba keeps such an object among the scene's children, where nothing reads it.
+                        context.Warn(element, $"a <{element.Name.LocalName}> directly inside <scene>, not inside the <sensor>, has no effect (as in Mitsuba); ignored");
                         break;
                     default:
                         throw context.Error(element, $"<{MitsubaContext.Shorten(element.Name.LocalName)}> is not supported inside <scene>; expected integrator, sensor, bsdf, shape, emitter or default");

@@ -43,6 +43,10 @@ internal sealed class MitsubaPlugin
                 if (tag == "ref") context.CheckAttributes(child, "id", "name");
                 Children.Add(child);
             }
+            else if (tag == "default")
+            {
+                // A <default> may stand anywhere, as in Mitsuba; the loader reads them all, in document order, first.
+            }
             else
             {
                 throw context.Error(child, $"unknown element <{MitsubaContext.Shorten(tag)}> inside <{Tag}>; expected a property ({string.Join(", ", PropertyTags)}) or a nested object");

@@ -81,6 +81,9 @@ public static class ObjLoader
         var placed = moved ? new List<Vector3>() : positions;
         var normals = new List<Vector3>();
         int texCoords = 0;
+        // The largest texture coordinate and normal index a face uses, and where: as in Mitsuba, a face may name those
+        // defined later in the file (positions must come first), so they are checked once the whole file is read.
+        (int Index, int Line) lastTexCoord = (-1, 0), lastNormal = (-1, 0);
         // One corner of a triangle: the position, texture coordinate and file's normal (-1: none) it uses.
         var corners = new List<Corner>();
         int triangles = 0;
@@ -112,6 +115,12 @@ public static class ObjLoader
                     break;
                 case "vn":
                     if (normals.Count >= MaxElements) throw new SceneLoadException(file, lineNumber, $"more than {MaxElements} normals");
+                    if (faceNormals)
+                    {
+                        // Not used with face normals, and not read, as in Mitsuba (so a zero normal there is no error).
+                        normals.Add(Vector3.Zero);
+                        break;
+                    }
                     Vector3 n = ReadVector(ref tokens, file, lineNumber, "vertex normal");
                     if (!(n.Length() > 0)) throw new SceneLoadException(file, lineNumber, "vertex normal has zero length");
                     if (moved) n = Vector3.TransformNormal(Vector3.Normalize(n), normalMatrix);
@@ -126,10 +135,17 @@ public static class ObjLoader
                     while (tokens.HasMore)
                     {
                         if (polygon.Count >= 1024) throw new SceneLoadException(file, lineNumber, "a face with more than 1024 corners");
-                        polygon.Add(ReadCorner(tokens.Next(), positions.Count, texCoords, normals.Count, file, lineNumber));
+                        Corner corner = ReadCorner(tokens.Next(), positions.Count, texCoords, normals.Count, file, lineNumber);
+                        if (corner.T > lastTexCoord.Index) lastTexCoord = (corner.T, lineNumber);
+                        if (corner.N > lastNormal.Index) lastNormal = (corner.N, lineNumber);
+                        polygon.Add(corner);
                     }
                     if (polygon.Count < 3)
-                        throw new SceneLoadException(file, lineNumber, $"a face needs at least 3 corners, found {polygon.Count}");
+                    {
+                        // No area: Mitsuba drops such a face without a word.
+                        warnings?.Add($"{file}:{lineNumber}: a face of {polygon.Count} corner{(polygon.Count == 1 ? "" : "s")} has no area; skipped");
+                        break;
+                    }
                     for (int i = 1; i + 1 < polygon.Count; i++)
                     {
                         if (triangles >= MaxElements) throw new SceneLoadException(file, lineNumber, $"more than {MaxElements} triangles");
@@ -152,6 +168,10 @@ public static class ObjLoader
                     break;
             }
         }
+        if (lastTexCoord.Index >= texCoords)
+            throw new SceneLoadException(file, lastTexCoord.Line, $"texture coordinate index {lastTexCoord.Index + 1} is out of range (the file has {texCoords})");
+        if (lastNormal.Index >= normals.Count)
+            throw new SceneLoadException(file, lastNormal.Line, $"normal index {lastNormal.Index + 1} is out of range (the file has {normals.Count})");
         if (triangles == 0) throw new SceneLoadException(file, 0, "the OBJ file has no faces");
         return Build(placed, normals, corners, faceNormals, Path.GetFileName(file));
     }
@@ -248,16 +268,23 @@ public static class ObjLoader
             if (secondSlash >= 0) vn = rest[(secondSlash + 1)..];
             if (vn.IndexOf('/') >= 0) throw new SceneLoadException(file, line, $"face corner '{Shorten(token)}' has too many '/'");
         }
-        int position = Index(v, positionCount, "vertex", token, file, line);
-        int texCoord = vt.IsEmpty ? -1 : Index(vt, texCoordCount, "texture coordinate", token, file, line);
-        int normal = vn.IsEmpty ? -1 : Index(vn, normalCount, "normal", token, file, line);
+        int position = Index(v, positionCount, "vertex", token, file, line, later: false);
+        // A texture coordinate or normal may be defined later (checked at the end), and index 0 means none, as in Mitsuba.
+        int texCoord = vt.IsEmpty ? -1 : Index(vt, texCoordCount, "texture coordinate", token, file, line, later: true);
+        int normal = vn.IsEmpty ? -1 : Index(vn, normalCount, "normal", token, file, line, later: true);
         return new Corner(position, texCoord, normal);
     }
 
-    private static int Index(ReadOnlySpan<char> text, int count, string what, ReadOnlySpan<char> token, string file, int line)
+    /// <summary>
+    /// A 1-based (or, negative, counted back) index as 0-based; with <paramref name="later"/> a positive index may lie past
+    /// what is defined so far (its caller checks it at the end), and 0 is -1 (none).
+    /// </summary>
+    private static int Index(ReadOnlySpan<char> text, int count, string what, ReadOnlySpan<char> token, string file, int line, bool later)
     {
-        if (!int.TryParse(text, NumberStyles.AllowLeadingSign, CultureInfo.InvariantCulture, out int index) || index == 0)
+        if (!int.TryParse(text, NumberStyles.AllowLeadingSign, CultureInfo.InvariantCulture, out int index) || (index == 0 && !later))
             throw new SceneLoadException(file, line, $"face corner '{Shorten(token)}': '{Shorten(text)}' is not a {what} index (1-based, or negative to count back)");
+        if (index == 0) return -1;
+        if (later && index > 0 && index <= MaxElements) return index - 1;
         // OBJ indices start at 1; -1 is the last one defined so far.
         long i = index > 0 ? index - 1L : count + (long)index;
         if (i < 0 || i >= count)

@@ -762,6 +762,14 @@ public sealed class MitsubaLoaderTests : IDisposable
         Scene twice = Load("""<default name="r" value="3"/><default name="r" value="2"/><shape type="sphere"><float name="radius" value="$r"/></shape>""");
         Assert.Equal(3f, Assert.IsType<PathTracing.Sphere>(Only(twice).Shape).Radius);
         Assert.Contains(twice.Warnings, w => w.Contains("given twice") && w.Contains(":2:"));
+        // As in Mitsuba: a default's value may use an earlier default, and a <default> may stand inside an object.
+        Scene chained = Load("""<default name="a" value="0.25"/><default name="r" value="$a"/><shape type="sphere"><float name="radius" value="$r"/></shape>""");
+        Assert.Equal(0.25f, Assert.IsType<PathTracing.Sphere>(Only(chained).Shape).Radius);
+        Scene nested = Load("""<shape type="sphere"><default name="r" value="0.5"/><float name="radius" value="$r"/></shape>""");
+        Assert.Equal(0.5f, Assert.IsType<PathTracing.Sphere>(Only(nested).Shape).Radius);
+        // A film or sampler outside the sensor has no effect in Mitsuba: a warning here, not an error.
+        Scene stray = Load("""<film type="hdrfilm"><integer name="width" value="8"/></film><sampler type="independent"/>""");
+        Assert.Equal(2, stray.Warnings.Count(w => w.Contains("directly inside <scene>, not inside the <sensor>, has no effect")));
     }
 
     [Fact]

@@ -218,6 +218,26 @@ public sealed class ObjLoaderTests
         Assert.Equal(withTexCoords ? 24 : 8, mesh.Positions.Count);
     }
 
+    /// <summary>
+    /// What Mitsuba's obj reader accepts, read as it reads it: texture coordinates and normals defined after the faces
+    /// that use them, a texture coordinate or normal index of 0 (none), a face of fewer than three corners (dropped;
+    /// here with a warning), and with face_normals a normal of zero length (never read).
+    /// </summary>
+    [Fact]
+    public void Files_Mitsuba_reads_load_as_it_reads_them()
+    {
+        Mesh later = Parse(Square + "f 1//1 2//1 3//1\nvn 0 0 1\n");
+        Assert.Equal(Vector3.UnitZ, later.Normals![later.Indices[0]]);
+        Mesh zero = Parse(Square + "vt 0 0\nf 1/0 2/1/0 3\n");
+        Assert.Equal(1, zero.TriangleCount);
+        var warnings = new List<string>();
+        Mesh dropped = Parse(Square + "f 1 2\nf 1 2 3\n", warnings: warnings);
+        Assert.Equal(1, dropped.TriangleCount);
+        Assert.Contains(warnings, w => w.Contains("test.obj:5: a face of 2 corners has no area; skipped"));
+        Assert.Equal(1, Parse(Square + "vn 0 0 0\nf 1//1 2//1 3//1\n", faceNormals: true).TriangleCount);
+        Fails(Square + "vn 0 0 0\nf 1//1 2//1 3//1\n", 5, "zero length");
+    }
+
     [Fact]
     public void Bad_lines_fail_with_the_line_number()
     {
@@ -225,7 +245,7 @@ public sealed class ObjLoaderTests
         Fails(Square + "f 1 2 -5\n", 5, "vertex index -5 is out of range");
         Fails(Square + "f 0 1 2\n", 5, "is not a vertex index");
         Fails(Square + "f 1//3 2 3\n", 5, "normal index 3 is out of range");
-        Fails(Square + "f 1 2\n", 5, "at least 3 corners");
+        Fails(Square + "f 1/2 2 3\n", 5, "texture coordinate index 2 is out of range (the file has 0)");
         Fails("v 0 0 x\n", 1, "'x' is not a number");
         Fails("v 0 0\n", 1, "needs 3 numbers");
         Fails("v 0 nan 0\n", 1, "not a finite number");
