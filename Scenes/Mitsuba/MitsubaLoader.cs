@@ -536,11 +536,20 @@ public static class MitsubaLoader
             return light;
         }
 
-        /// <summary>A <c>constant</c> emitter: radiance from every direction that leaves the scene (added, if there are several).</summary>
+        /// <summary>
+        /// A <c>constant</c> emitter: radiance from every direction that leaves the scene (added, if there are several). An
+        /// <c>area</c> emitter here is only defined, for the shapes that <c>ref</c> it.
+        /// </summary>
         private void Environment(XElement element, Scene scene)
         {
             var plugin = new MitsubaPlugin(context, element);
-            if (plugin.Type == "area") throw context.Error(element, "an area emitter must be inside the <shape> that emits");
+            if (plugin.Type == "area")
+            {
+                // One with an id is for the shapes that <ref> it (which read it there), as in Mitsuba; one without is
+                // attached to nothing, and Mitsuba, whose scene keeps only emitters that are not on surfaces, drops it.
+                if (plugin.Id is null) context.Warn(element, "an area emitter outside any shape, and without an id that a shape could <ref>, emits nothing; ignored");
+                return;
+            }
             if (plugin.Type != "constant") Unsupported(context, plugin, "constant");
             plugin.CheckChildren();
             Vector3 radiance = plugin.Color("radiance", Vector3.One, emitter: true);

@@ -742,7 +742,19 @@ public sealed class MitsubaLoaderTests : IDisposable
         Material lit = Only(Load("""<shape type="sphere"><bsdf type="diffuse"/><emitter type="area"><rgb name="radiance" value="1"/></emitter></shape>""")).Material;
         Assert.Equal((Vector3.One, new Vector3(0.5f), false), (lit.emittance, lit.albedo, lit.twoSided));
         Assert.False(Only(Load("""<shape type="sphere"><emitter type="area"/></shape>""")).Material.reflects);
-        Fails("""<emitter type="area"><rgb name="radiance" value="1"/></emitter>""", 2, "must be inside the <shape>");
+        // An area emitter defined outside the shapes, with an id, lights each shape that refs it, as in Mitsuba; one without
+        // an id is attached to nothing and emits nothing (a warning).
+        Scene shared = Load("""
+            <emitter type="area" id="lamp"><rgb name="radiance" value="3"/></emitter>
+            <shape type="rectangle"><ref id="lamp"/></shape>
+            <shape type="sphere"><bsdf type="diffuse"/><ref id="lamp"/></shape>
+            """);
+        Assert.Equal((new Vector3(3), new Vector3(3)), (shared.Objects[0].Material.emittance, shared.Objects[1].Material.emittance));
+        Assert.Equal(new Vector3(0.5f), shared.Objects[1].Material.albedo);
+        Assert.DoesNotContain(shared.Warnings, w => w.Contains("emitter"));
+        Scene loose = Load("""<emitter type="area"><rgb name="radiance" value="1"/></emitter>""");
+        Assert.Contains(loose.Warnings, w => w.Contains(":2: warning: an area emitter outside any shape"));
+        Assert.Equal(Vector3.Zero, loose.environment);
         // Mitsuba's area light emits 1 unless told.
         Assert.Equal(Vector3.One, Only(Load("""<shape type="sphere"><emitter type="area"/></shape>""")).Material.emittance);
         Fails("""<emitter type="point"/>""", 2, "<emitter type=\"point\"> is not supported");
