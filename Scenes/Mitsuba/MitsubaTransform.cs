@@ -84,7 +84,9 @@ internal static class MitsubaTransform
         Vector3 forward = target - origin;
         if (!(forward.Length() > 0) || !float.IsFinite(forward.Length())) throw context.Error(step, "<lookat> origin and target must be distinct");
         forward = Vector3.Normalize(forward);
-        Vector3 up = step.Attribute("up") is null ? Vector3.Zero : context.Triple(step, "up", context.RequireAttribute(step, "up"));
+        // No up, or an empty one, is Mitsuba's own choice of up (its parser reads up only when the text is not empty).
+        string? upText = context.Attribute(step, "up");
+        Vector3 up = string.IsNullOrWhiteSpace(upText) ? Vector3.Zero : context.Triple(step, "up", upText);
         if (up == Vector3.Zero) RTTools.Basis(forward, out up, out _);
         Vector3 left = Vector3.Cross(up, forward);
         if (!(left.Length() > 1e-6f * up.Length()) || !float.IsFinite(left.Length()))

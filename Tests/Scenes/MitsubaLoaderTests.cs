@@ -717,6 +717,7 @@ public sealed class MitsubaLoaderTests : IDisposable
         // looking down -z that is +x, along +x it is -z, and along (2, 3, 6) / 7 it is (0.956044, -0.065934, -0.285714).
         Near(Vector3.UnitX, Vector3.TransformNormal(Vector3.UnitY, Of("""<lookat origin="1, 2, 3" target="1, 2, 0"/>""")));
         Near(-Vector3.UnitZ, Vector3.TransformNormal(Vector3.UnitY, Of("""<lookat origin="0, 0, 0" target="5, 0, 0" up="0, 0, 0"/>""")));
+        Near(-Vector3.UnitZ, Vector3.TransformNormal(Vector3.UnitY, Of("""<lookat origin="0, 0, 0" target="5, 0, 0" up=""/>""")));
         Near(new Vector3(0.956044f, -0.065934f, -0.285714f), Vector3.TransformNormal(Vector3.UnitY, Of("""<lookat origin="0, 0, 0" target="2, 3, 6"/>""")));
         // A view direction whose z is -0 counts as negative, as Mitsuba's sign does: up +z, not -z.
         Near(Vector3.UnitZ, Vector3.TransformNormal(Vector3.UnitY, Of("""<lookat origin="0, 0, 0" target="1, 0, -0"/>""")));
