@@ -77,6 +77,9 @@ internal sealed class MitsubaContext(string file)
 
     private static string? RawAttribute(XElement element, string name) => element.Attribute(name)?.Value;
 
+    /// <summary>The longest an attribute may grow by substituting default parameters (a matrix's 16 numbers take a few hundred).</summary>
+    public const int MaxExpandedLength = 1 << 16;
+
     /// <summary>An attribute's value with every <c>$name</c> replaced by its default parameter, or null when absent.</summary>
     public string? Attribute(XElement element, string name)
     {
@@ -97,6 +100,9 @@ internal sealed class MitsubaContext(string file)
             string parameter = value[start..end];
             if (!defaults.TryGetValue(parameter, out string? replacement))
                 throw Error(attribute, $"'${parameter}' in {name}=\"{Shorten(value)}\" names no <default> parameter");
+            // Defaults may use defaults, so a short file can nest them into text of any length: an error, not a hang.
+            if (result.Length + (long)replacement.Length > MaxExpandedLength)
+                throw Error(attribute, $"{name}=\"{Shorten(value)}\" expands to more than {MaxExpandedLength:N0} characters of default parameters");
             result.Append(replacement);
             i = end - 1;
         }

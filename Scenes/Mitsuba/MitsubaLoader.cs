@@ -524,8 +524,12 @@ public static class MitsubaLoader
             }
         }
 
+        /// <summary>The area emitters read so far: one defined outside the shapes is read once, however many shapes ref it.</summary>
+        private readonly Dictionary<XElement, Material> areaLights = new();
+
         private Material AreaLight(XElement element, string shapeName)
         {
+            if (areaLights.TryGetValue(element, out Material? known)) return known;
             var plugin = new MitsubaPlugin(context, element);
             if (plugin.Type != "area") Unsupported(context, plugin, "area");
             plugin.CheckChildren();
@@ -533,6 +537,7 @@ public static class MitsubaLoader
             Material light = PathTracing.Material.Light(plugin.Color("radiance", Vector3.One, emitter: true), plugin.Id ?? $"light ({shapeName})");
             plugin.WarnUnused();
             Validate(light, element);
+            if (plugin.Id is not null) areaLights[element] = light;
             return light;
         }
 
@@ -548,6 +553,8 @@ public static class MitsubaLoader
                 // One with an id is for the shapes that <ref> it (which read it there), as in Mitsuba; one without is
                 // attached to nothing, and Mitsuba, whose scene keeps only emitters that are not on surfaces, drops it.
                 if (plugin.Id is null) context.Warn(element, "an area emitter outside any shape, and without an id that a shape could <ref>, emits nothing; ignored");
+                // Read here too, so that a bad one is an error even where no shape refs it.
+                else AreaLight(element, plugin.Id);
                 return;
             }
             if (plugin.Type != "constant") Unsupported(context, plugin, "constant");

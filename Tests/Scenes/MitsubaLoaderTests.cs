@@ -77,7 +77,7 @@ public sealed class MitsubaLoaderTests : IDisposable
               <film type="hdrfilm"><integer name="width" value="123"/><integer name="height" value="45"/><rfilter type="box"/></film>
             </sensor>
             """);
-        Assert.DoesNotContain(scene.Warnings, w => w.Contains("sphere"));
+        Assert.Empty(scene.Warnings);
         Assert.Equal((123, 45, 17), (scene.DefaultWidth, scene.DefaultHeight, scene.DefaultSamplesPerPixel));
         Assert.Equal(39.3f, scene.Camera.FovDegrees);
         Assert.Equal(FovAxis.Y, scene.Camera.Axis);
@@ -736,7 +736,7 @@ public sealed class MitsubaLoaderTests : IDisposable
               <emitter type="area"><rgb name="radiance" value="17, 12, 4"/></emitter></shape>
             <emitter type="constant"><rgb name="radiance" value="0.5, 1, 2"/></emitter>
             """);
-        Assert.DoesNotContain(scene.Warnings, w => w.Contains("sphere"));
+        Assert.Empty(scene.Warnings);
         Assert.Equal(new Vector3(17, 12, 4), Only(scene).Material.emittance);
         Assert.Equal(new Vector3(0.5f, 1, 2), scene.environment);
         // A light with a bsdf reflects as it (see A_light_with_a_bsdf_also_reflects_as_the_bsdf_does); without one, nothing.
@@ -753,6 +753,7 @@ public sealed class MitsubaLoaderTests : IDisposable
         Assert.Equal((new Vector3(3), new Vector3(3)), (shared.Objects[0].Material.emittance, shared.Objects[1].Material.emittance));
         Assert.Equal(new Vector3(0.5f), shared.Objects[1].Material.albedo);
         Assert.DoesNotContain(shared.Warnings, w => w.Contains("emitter"));
+        Fails("""<emitter type="area" id="unused"><rgb name="radiance" value="-3"/></emitter>""", 2, "must be finite and not negative");
         Scene loose = Load("""<emitter type="area"><rgb name="radiance" value="1"/></emitter>""");
         Assert.Contains(loose.Warnings, w => w.Contains(":2: warning: an area emitter outside any shape"));
         Assert.Equal(Vector3.Zero, loose.environment);
@@ -783,6 +784,10 @@ public sealed class MitsubaLoaderTests : IDisposable
         // A film or sampler outside the sensor has no effect in Mitsuba: a warning here, not an error.
         Scene stray = Load("""<film type="hdrfilm"><integer name="width" value="8"/></film><sampler type="independent"/>""");
         Assert.Equal(2, stray.Warnings.Count(w => w.Contains("directly inside <scene>, not inside the <sensor>, has no effect")));
+        // Defaults nested ten-fold, nine deep, would expand to 10^10 characters: an error at the first attribute too long, not a hang.
+        string nestedTenfold = "<default name=\"a0\" value=\"1111111111\"/>\n" + string.Concat(Enumerable.Range(1, 8).Select(i =>
+            $"<default name=\"a{i}\" value=\"{string.Concat(Enumerable.Repeat($"$a{i - 1}", 10))}\"/>\n"));
+        Fails(nestedTenfold, 6, "expands to more than 65,536 characters");
     }
 
     [Fact]
@@ -871,7 +876,7 @@ public sealed class MitsubaLoaderTests : IDisposable
         foreach (string name in new[] { "cbox-boxes.xml", "furnace.xml", "icosphere-mirror.xml" })
         {
             Scene scene = SceneFiles.Load(name);
-            Assert.DoesNotContain(scene.Warnings, w => w.Contains("sphere"));
+            Assert.Empty(scene.Warnings);
             scene.Prepare();
         }
         Scene ico = SceneFiles.Load("icosphere-mirror.xml");
