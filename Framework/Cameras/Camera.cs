@@ -63,7 +63,7 @@ public sealed class Camera
         Vector3 right = Right, forward = Forward, up = Vector3.Cross(right, forward);
         // On a mirrored image the image's right is the camera's left.
         Vector3 delta = local.X * (Mirrored ? -right : right) + local.Y * up + local.Z * forward;
-        return new Camera(Position + delta, Target + delta, Up, FovDegrees, Axis) { Filter = Filter, Mirrored = Mirrored, NearClip = NearClip, FarClip = FarClip };
+        return Placed(Position + delta, Target + delta);
     }
 
     /// <summary>The camera turned by <paramref name="yawDegrees"/> about its up vector (to the image's right) and <paramref name="pitchDegrees"/> about its right.</summary>
@@ -77,8 +77,12 @@ public sealed class Camera
         Vector3 right = Vector3.Normalize(Vector3.Cross(forward, up));
         Vector3 pitched = Vector3.Transform(forward, Quaternion.CreateFromAxisAngle(right, pitchDegrees * MathF.PI / 180));
         if (MathF.Abs(Vector3.Dot(pitched, up)) < 0.99f) forward = pitched;
-        return new Camera(Position, Position + forward * distance, Up, FovDegrees, Axis) { Filter = Filter, Mirrored = Mirrored, NearClip = NearClip, FarClip = FarClip };
+        return Placed(Position, Position + forward * distance);
     }
+
+    /// <summary>This camera at <paramref name="position"/>, looking at <paramref name="target"/>, with all else kept.</summary>
+    private Camera Placed(Vector3 position, Vector3 target) =>
+        new(position, target, Up, FovDegrees, Axis) { Filter = Filter, Mirrored = Mirrored, NearClip = NearClip, FarClip = FarClip };
 
     /// <summary>The precomputed ray generator for an image of <paramref name="width"/> by <paramref name="height"/> pixels.</summary>
     public CameraView ForImage(int width, int height)
@@ -133,8 +137,8 @@ public readonly struct CameraView
         Vector3 d = topLeft + x * pixelRight + y * pixelDown;
         // Normalised by hand: Vector3.Normalize's dot product (dpps) is slow on the machines measured.
         float length = MathF.Sqrt(d.X * d.X + d.Y * d.Y + d.Z * d.Z);
-        // d is 1 along the view direction, so the clipping planes are nearClip * d and farClip * d away.
-        if (nearClip == 0 && farClip == float.PositiveInfinity) return new(position, d / length, Ray.NoLimit);
+        // d is 1 along the view direction, so the clipping planes are nearClip * d and farClip * d away (without
+        // clipping, 0 * d adds nothing to the position and the ray has no end: the rays of before, to the bit).
         return new(position + nearClip * d, d / length, farClip == float.PositiveInfinity ? Ray.NoLimit : (farClip - nearClip) * length);
     }
 

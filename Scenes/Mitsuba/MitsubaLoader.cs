@@ -537,7 +537,7 @@ public static class MitsubaLoader
             Material light = PathTracing.Material.Light(plugin.Color("radiance", Vector3.One, emitter: true), plugin.Id ?? $"light ({shapeName})");
             plugin.WarnUnused();
             Validate(light, element);
-            if (plugin.Id is not null) areaLights[element] = light;
+            areaLights[element] = light;
             return light;
         }
 
@@ -597,13 +597,12 @@ public static class MitsubaLoader
             Matrix4x4 m = plugin.Transform("to_world");
             Vector3 x = new(m.M11, m.M12, m.M13), y = new(m.M21, m.M22, m.M23), z = new(m.M31, m.M32, m.M33);
             float scale = x.Length();
-            const float tolerance = 1e-4f;
-            bool similar = scale > 0 && float.IsFinite(scale)
-                && MathF.Abs(y.Length() - scale) <= tolerance * scale && MathF.Abs(z.Length() - scale) <= tolerance * scale
-                && MathF.Abs(Vector3.Dot(x, y)) <= tolerance * scale * scale && MathF.Abs(Vector3.Dot(y, z)) <= tolerance * scale * scale
-                && MathF.Abs(Vector3.Dot(z, x)) <= tolerance * scale * scale;
             if (!(scale > 0) || !float.IsFinite(scale))
                 throw context.Error(plugin.Element, "a sphere's to_world shrinks its x axis to nothing (degenerate sphere)");
+            const float tolerance = 1e-4f;
+            bool similar = MathF.Abs(y.Length() - scale) <= tolerance * scale && MathF.Abs(z.Length() - scale) <= tolerance * scale
+                && MathF.Abs(Vector3.Dot(x, y)) <= tolerance * scale * scale && MathF.Abs(Vector3.Dot(y, z)) <= tolerance * scale * scale
+                && MathF.Abs(Vector3.Dot(z, x)) <= tolerance * scale * scale;
             if (!similar)
                 context.Warn(plugin.Element, $"a sphere's to_world should only scale uniformly, rotate and translate; as Mitsuba does, the sphere keeps the radius along its x axis ({radius * scale:G5})");
             // As in Mitsuba, a mirroring to_world turns the sphere inside out, and flip_normals turns it back.

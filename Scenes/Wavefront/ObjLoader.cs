@@ -220,6 +220,8 @@ public static class ObjLoader
             if (Vector3.Dot(shading, winding) < 0) (corners[t + 1], corners[t + 2]) = (c, b);
         }
         var vertexOf = new Dictionary<Corner, int>();
+        // Each mesh vertex's corner, in the order they are made.
+        var vertexCorners = new List<Corner>();
         var meshPositions = new List<Vector3>();
         for (int i = 0; i < corners.Count; i++)
         {
@@ -227,14 +229,15 @@ public static class ObjLoader
             {
                 index = meshPositions.Count;
                 vertexOf[corners[i]] = index;
+                vertexCorners.Add(corners[i]);
                 meshPositions.Add(positions[corners[i].V]);
             }
             indices[i] = index;
         }
         Vector3[]? computed = corners.Exists(c => c.N < 0) ? VertexNormals.AngleWeighted(meshPositions, indices) : null;
         var meshNormals = new List<Vector3>(meshPositions.Count);
-        foreach ((Corner corner, int index) in vertexOf.OrderBy(entry => entry.Value))
-            meshNormals.Add(corner.N >= 0 ? fileNormals[corner.N] : computed![index]);
+        for (int v = 0; v < vertexCorners.Count; v++)
+            meshNormals.Add(vertexCorners[v].N >= 0 ? fileNormals[vertexCorners[v].N] : computed![v]);
         return new Mesh(meshPositions, indices, meshNormals, faceNormals: false, name);
     }
 
