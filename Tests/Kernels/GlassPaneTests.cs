@@ -1,6 +1,7 @@
 using System.Numerics;
 using PathTracing.Kernels;
 using PathTracing.Rendering;
+using PathTracing.Tests.Rendering;
 using static PathTracing.RTTools;
 
 namespace PathTracing.Tests.Kernels;
@@ -69,17 +70,8 @@ public class GlassPaneTests
 
         float R = Fresnel(1f, 1f, Ior);
         double expected = R + (1 - R) / (Ior * Ior);
-        double sum = 0, variance = 0;
-        for (int y = 0; y < Size; y++)
-        {
-            for (int x = 0; x < Size; x++)
-            {
-                sum += image.Average(x, y).Y;
-                variance += image.VarianceOfMean(x, y).Y;
-            }
-        }
-        int pixels = Size * Size;
-        double mean = sum / pixels, z = (mean - expected) / Math.Sqrt(variance / ((double)pixels * pixels));
+        (double mean, double error) = PooledMean.Of(image, 1);
+        double z = (mean - expected) / error;
         Assert.True(Math.Abs(z) < 4, $"{kernelName}: the pane's mean {mean:F4} is {z:F1} standard errors from R + (1 - R) / n^2 = {expected:F4}");
     }
 }

@@ -3,6 +3,7 @@ using PathTracing.Kernels;
 using PathTracing.Rendering;
 using PathTracing.Scenes;
 using PathTracing.Scenes.Mitsuba;
+using PathTracing.Tests.Rendering;
 using Xunit;
 using static PathTracing.Scenes.Transforms;
 
@@ -225,14 +226,7 @@ public sealed class MitsubaLoaderTests : IDisposable
             """);
         Assert.DoesNotContain(scene.Warnings, w => w.Contains("bsdf"));
         Accumulator image = FrameRenderer.Render(KernelRegistry.Create(kernel, scene), scene.Camera, 16, 16, 256, seed: 3);
-        double mean = 0, variance = 0;
-        for (int y = 0; y < 16; y++)
-            for (int x = 0; x < 16; x++)
-            {
-                mean += image.Average(x, y).X / 256;
-                variance += image.VarianceOfMean(x, y).X / (256.0 * 256.0);
-            }
-        double error = Math.Sqrt(variance);
+        (double mean, double error) = PooledMean.Of(image, 0);
         Assert.True(Math.Abs(mean - 2.5) <= 5 * error + 1e-6, $"{kernel}: mean {mean:F4}, expected 2.5 (standard error {error:F5})");
     }
 
@@ -533,11 +527,8 @@ public sealed class MitsubaLoaderTests : IDisposable
             foreach (string kernel in new[] { "pathtracer", "method2" })
             {
                 Accumulator image = FrameRenderer.Render(KernelRegistry.Create(kernel, scene), scene.Camera, 8, 8, 256, seed: 2);
-                double sum = 0, variance = 0;
-                for (int y = 0; y < 8; y++)
-                    for (int x = 0; x < 8; x++)
-                        (sum, variance) = (sum + image.Average(x, y).X, variance + image.VarianceOfMean(x, y).X);
-                double mean = sum / 64, z4 = (mean - albedo) / (Math.Sqrt(variance) / 64);
+                (double mean, double error) = PooledMean.Of(image, 0);
+                double z4 = (mean - albedo) / error;
                 Assert.True(Math.Abs(z4) < 4, $"{kernel}, seen from z = {z}: {mean:F4}, expected {albedo} ({z4:F1} standard errors)");
             }
         }
