@@ -161,9 +161,7 @@ public sealed class Scene
         {
             ref PrimitiveInfo info = ref infos[ray.primIdx];
             ray.objIdx = info.ObjIdx;
-            Vector3 geometric = info.Kind == PrimitiveKind.Sphere
-                ? (info.Inward ? -1 : 1) * Vector3.Normalize(ray.I - bvh.Primitives[ray.primIdx].A)
-                : info.Normal;
+            Vector3 geometric = GeometricNormal(ray.primIdx, ray.I);
             Vector3 shading = geometric;
             // Where the corners have normals (a smooth mesh), the side that was hit is the interpolated normal's side, as
             // in Mitsuba, whose one-sided materials and lights answer by the shading frame: near a coarse mesh's outline
@@ -182,6 +180,16 @@ public sealed class Scene
             ray.primIdx = -1;
             SetNormal(ref ray, planes[planeHit].N);
         }
+    }
+
+    /// <summary>The outward normal of primitive <paramref name="prim"/> (BVH order) at its point <paramref name="I"/>: its own plane's, or a sphere's radius.</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private Vector3 GeometricNormal(int prim, Vector3 I)
+    {
+        ref PrimitiveInfo info = ref infos[prim];
+        return info.Kind == PrimitiveKind.Sphere
+            ? (info.Inward ? -1 : 1) * Vector3.Normalize(I - bvh.Primitives[prim].A)
+            : info.Normal;
     }
 
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
@@ -268,6 +276,19 @@ public sealed class Scene
                 break;
         }
         return new LightPoint(point, normal, lightAreas[pick], materials[info.Material].emittance, info.ObjIdx);
+    }
+
+    /// <summary>
+    /// The density per unit solid angle, seen from <c>ray.O</c>, with which light sampling (<see cref="RandomPointOnLight"/>)
+    /// picks the point <paramref name="ray"/> hit: 1 / lightCount for the light, 1 / LIGHTAREA for the point on it, and
+    /// dist^2 / cos_o from area to solid angle (slide 43's solid angle, turned round). 0 where the ray hit no light.
+    /// A path tracer with multiple importance sampling weighs a path that found a light by itself against light sampling by it.
+    /// </summary>
+    public float LightPdf(in Ray ray)
+    {
+        if (!ray.Hit || ray.primIdx < 0 || !materials[infos[ray.primIdx].Material].isLight) return 0;
+        float cos_o = MathF.Abs(Vector3.Dot(GeometricNormal(ray.primIdx, ray.I), ray.D));
+        return ray.t * ray.t / (lights.Length * bvh.Primitives[ray.primIdx].Area * cos_o);
     }
 
     public override string ToString() => Name;

@@ -68,3 +68,9 @@ internal sealed class Method2WithoutLightCount(Scene scene) : Method2(scene)
     protected override Vector3 AreaLight(in Ray ray, Material material, ref Rng rng) =>
         base.AreaLight(in ray, material, ref rng) / Scene.lightCount;
 }
+
+/// <summary>Next event estimation without multiple importance sampling: a light found both ways counts twice.</summary>
+internal sealed class NextEventWithoutMis(Scene scene) : NextEventPathTracer(scene)
+{
+    protected override float Weight(float pdf, float otherPdf) => 1;
+}

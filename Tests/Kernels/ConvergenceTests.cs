@@ -14,7 +14,7 @@ public class ConvergenceTests(ITestOutputHelper output)
     /// At equal samples per pixel on cornell, the noise of each method is its mean squared error against
     /// Mitsuba's converged direct-light image, over the pixels that see a diffuse surface (reference below 1:
     /// the light and its outline are excluded, where both methods share the same pixel-area noise). Measured:
-    /// Method 1's error is about 200 times Method 2's at 16 spp; the assertion asks for 50, so only a real loss
+    /// Method 1's error is about 600 times Method 2's at 16 spp (seed 3); the assertion asks for 50, so only a real loss
     /// of the advantage fails it. (Per-pixel sample variances are no good here: at low spp Method 1 has not yet
     /// drawn its rare light hits in many pixels and reports no variance at all there.)
     /// </summary>
@@ -22,20 +22,29 @@ public class ConvergenceTests(ITestOutputHelper output)
     public void Method2_has_far_lower_variance_than_Method1_at_equal_samples()
     {
         Scene scene = Cornell.Create();
-        const int spp = 16;
-        Image reference = TestData.Reference("cbox-boxes.direct.pfm");
-        Image m1 = FrameRenderer.Render(new Method1(scene), scene.Camera, reference.Width, reference.Height, spp, seed: 3).ToImage();
-        Image m2 = FrameRenderer.Render(new Method2(scene), scene.Camera, reference.Width, reference.Height, spp, seed: 3).ToImage();
-        double e1 = 0, e2 = 0;
-        for (int i = 0; i < reference.Pixels.Length; i++)
-        {
-            if (reference.Pixels[i] >= 1) continue;
-            e1 += Square(m1.Pixels[i] - reference.Pixels[i]);
-            e2 += Square(m2.Pixels[i] - reference.Pixels[i]);
-        }
-        double ratio = e1 / e2;
-        output.WriteLine($"mean squared error Method1 / Method2 on cornell at {spp} spp: {ratio:F1}");
+        double ratio = SquaredErrorRatio(new Method1(scene), new Method2(scene), "cbox-boxes.direct.pfm", 16);
+        output.WriteLine($"mean squared error Method1 / Method2 on cornell at 16 spp: {ratio:F1}");
         Assert.True(ratio > 50, $"Method 1's squared error is only {ratio:F1} times Method 2's");
+    }
+
+    /// <summary>
+    /// How many times <paramref name="worse"/>'s squared error is <paramref name="better"/>'s, each rendering its scene's camera at
+    /// the reference's size with <paramref name="spp"/> samples per pixel (seed 3), against <paramref name="reference"/> over the
+    /// pixels whose reference is below 1 (those that see the light are left out: there all kernels share the same pixel-area noise).
+    /// </summary>
+    internal static double SquaredErrorRatio(IKernel worse, IKernel better, string reference, int spp)
+    {
+        Image expected = TestData.Reference(reference);
+        Image a = FrameRenderer.Render(worse, worse.Scene.Camera, expected.Width, expected.Height, spp, seed: 3).ToImage();
+        Image b = FrameRenderer.Render(better, better.Scene.Camera, expected.Width, expected.Height, spp, seed: 3).ToImage();
+        double ea = 0, eb = 0;
+        for (int i = 0; i < expected.Pixels.Length; i++)
+        {
+            if (expected.Pixels[i] >= 1) continue;
+            ea += Square(a.Pixels[i] - expected.Pixels[i]);
+            eb += Square(b.Pixels[i] - expected.Pixels[i]);
+        }
+        return ea / eb;
     }
 
     private static double Square(double x) => x * x;
@@ -72,7 +81,8 @@ public class ConvergenceTests(ITestOutputHelper output)
         return (LargestBlockZ(a, b), b);
     }
 
-    private static double LargestBlockZ(Accumulator a, Accumulator b)
+    /// <summary>The largest |z| of the differences of 4x4 block means of the green channel of two renders, by their combined standard errors.</summary>
+    internal static double LargestBlockZ(Accumulator a, Accumulator b)
     {
         double worst = 0;
         for (int by = 0; by < a.Height / 4; by++)

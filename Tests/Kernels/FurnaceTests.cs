@@ -17,6 +17,7 @@ public class FurnaceTests
     [Theory]
     [InlineData("pathtracer", 128)]
     [InlineData("pathtracer.iterative", 128)]
+    [InlineData("pathtracer.nee", 128)]
     [InlineData("method1", 128)]
     [InlineData("method2", 128)]
     public void Kernel_gives_half_on_the_sphere_and_one_elsewhere(string kernelName, int spp)

@@ -55,6 +55,7 @@ public class GlassPaneTests
     [Theory]
     [InlineData("pathtracer")]
     [InlineData("pathtracer.iterative")]
+    [InlineData("pathtracer.nee")]
     [InlineData("method1")]
     [InlineData("method2")]
     public void An_open_pane_shows_the_sky_darkened_by_the_squared_ratio_of_the_indices(string kernelName)

@@ -53,6 +53,23 @@ public class ReferenceTests(ITestOutputHelper output)
         Assert.True(result.Agrees, result.ToString());
     }
 
+    [Fact]
+    public void NextEventPathTracer_matches_Mitsubas_path_tracer()
+    {
+        var result = RenderAndCompare(new NextEventPathTracer(Cornell.Create()), "cbox-boxes.path.pfm", 128);
+        Assert.True(result.Agrees, result.ToString());
+    }
+
+    /// <summary>At max_depth 2 the path tracer with next event estimation is Method 2 and a bounce, weighed together: direct light.</summary>
+    [Fact]
+    public void NextEventPathTracer_limited_to_max_depth_2_matches_Mitsubas_direct_illumination()
+    {
+        Scene limited = Cornell.Create();
+        limited.MaxDepth = 2;
+        var result = RenderAndCompare(new NextEventPathTracer(limited), "cbox-boxes.direct.pfm", 128);
+        Assert.True(result.Agrees, result.ToString());
+    }
+
     /// <summary>
     /// Mitsuba's max_depth 2 (a camera segment and one bounce to a light) is direct light: the path tracer
     /// limited to it must match the direct reference, and the unlimited one must not (indirect light adds 28%).
@@ -101,6 +118,14 @@ public class ReferenceTests(ITestOutputHelper output)
     public void Method2_without_the_light_cosine_fails_the_same_check()
     {
         var result = RenderAndCompare(new Method2WithoutLightCosine(Cornell.Create()), "cbox-boxes.direct.pfm", 64);
+        Assert.False(result.Agrees, result.ToString());
+    }
+
+    /// <summary>Without the weights, a light that light sampling and the bounce can both find counts twice: the image is too bright.</summary>
+    [Fact]
+    public void NextEventPathTracer_without_its_weights_fails_the_same_check()
+    {
+        var result = RenderAndCompare(new NextEventWithoutMis(Cornell.Create()), "cbox-boxes.path.pfm", 64);
         Assert.False(result.Agrees, result.ToString());
     }
 

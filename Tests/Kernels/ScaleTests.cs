@@ -19,6 +19,7 @@ public class ScaleTests
     [InlineData("method2")]
     [InlineData("pathtracer")]
     [InlineData("pathtracer.iterative")]
+    [InlineData("pathtracer.nee")]
     public void A_scene_built_thousands_of_times_larger_renders_the_same(string kernelName)
     {
         Accumulator small = Render(kernelName, 1), large = Render(kernelName, 3000);

@@ -59,7 +59,7 @@ public sealed class MitsubaLoaderTests : IDisposable
             <integrator type="path"><integer name="max_depth" value="0"/></integrator>
             <shape type="rectangle"><transform name="to_world"><scale value="50"/></transform><emitter type="area"/></shape>
             """);
-        foreach (string kernel in new[] { "pathtracer", "pathtracer.iterative" })
+        foreach (string kernel in new[] { "pathtracer", "pathtracer.iterative", "pathtracer.nee" })
             Assert.Equal(Vector3.Zero, FrameRenderer.Render(KernelRegistry.Create(kernel, none), none.Camera, 4, 4, 2).Average(2, 2));
         Scene volpath = Load("""<integrator type="volpath"><integer name="max_depth" value="7"/></integrator>""");
         Assert.Equal(("pathtracer", 7), (volpath.DefaultKernel, volpath.MaxDepth));
@@ -210,6 +210,7 @@ public sealed class MitsubaLoaderTests : IDisposable
     [InlineData("method2")]
     [InlineData("pathtracer")]
     [InlineData("pathtracer.iterative")]
+    [InlineData("pathtracer.nee")]
     public void A_light_with_a_bsdf_also_reflects_as_the_bsdf_does(string kernel)
     {
         Scene scene = Load("""

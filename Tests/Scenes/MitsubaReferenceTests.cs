@@ -32,11 +32,21 @@ public sealed class MitsubaReferenceTests(ITestOutputHelper output)
         Check("cbox-boxes pathtracer 128 spp", SceneFiles.Render(scene, scene.DefaultKernel!, 128), SceneFiles.Reference("cbox-boxes.path.pfm"));
     }
 
+    /// <summary>The path tracer with next event estimation and multiple importance sampling, as Mitsuba's own <c>path</c> is.</summary>
     [Fact]
-    public void Icosphere_mirror_path_traced_matches_Mitsuba()
+    public void Cbox_boxes_path_traced_with_next_event_estimation_matches_Mitsubas_path_integrator()
+    {
+        Scene scene = SceneFiles.Load("cbox-boxes.xml");
+        Check("cbox-boxes pathtracer.nee 64 spp", SceneFiles.Render(scene, "pathtracer.nee", 64), SceneFiles.Reference("cbox-boxes.path.pfm"));
+    }
+
+    [Theory]
+    [InlineData("pathtracer")]
+    [InlineData("pathtracer.nee")]
+    public void Icosphere_mirror_path_traced_matches_Mitsuba(string kernel)
     {
         Scene scene = SceneFiles.Load("icosphere-mirror.xml");
-        Check("icosphere-mirror pathtracer 128 spp", SceneFiles.Render(scene, "pathtracer", 128), SceneFiles.Reference("icosphere-mirror.path.pfm"));
+        Check($"icosphere-mirror {kernel} 128 spp", SceneFiles.Render(scene, kernel, 128), SceneFiles.Reference("icosphere-mirror.path.pfm"));
     }
 
     /// <summary>

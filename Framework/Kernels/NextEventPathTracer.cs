@@ -1,0 +1,107 @@
+using System.Numerics;
+using static PathTracing.RTTools;
+
+namespace PathTracing.Kernels;
+
+/// <summary>
+/// The path tracer of the course's variance-reduction lecture, which follows this one: the loop of
+/// <see cref="IterativePathTracer"/> with next event estimation (at each diffuse vertex, Method 2's shadow ray to a
+/// random point on a light), bounces drawn by the cosine (importance sampling), and multiple importance sampling to
+/// weigh the two ways a path can find a light, as Mitsuba's <c>path</c> integrator does. The same image as the
+/// other path tracers, with far less noise where lights are small.
+/// </summary>
+/// <remarks>
+/// A light is found two ways. Light sampling picks a point with density p_light (<see cref="Scene.LightPdf"/>, per unit
+/// solid angle); the bounce reaches a light with density p_bsdf = cos_i / pi. Each estimate is weighed by the power
+/// heuristic, w = p^2 / (p_light^2 + p_bsdf^2), so the two weights of any one path add up to one and the sum is unbiased:
+/// light sampling wins for small, distant lights, the bounce for large, close ones. A light seen by the camera or after a
+/// mirror or glass, which light sampling cannot find, counts in full; so does the environment, which it does not sample.
+/// Russian roulette and the depth limit are the other path tracers' (<see cref="PathTracer"/>).
+/// </remarks>
+[Kernel("pathtracer.nee", "Path tracer with next event estimation and MIS (the variance-reduction lecture)", Order = 5)]
+public class NextEventPathTracer(Scene scene) : Kernel(scene)
+{
+    public override Vector3 Sample(Ray ray, ref Rng rng)
+    {
+        Vector3 throughput = Vector3.One, radiance = BLACK;
+        if (Scene.MaxDepth == 0) return radiance;
+        // The density with which the last bounce chose the ray's direction; 0 after the camera, a mirror or glass,
+        // whose directions light sampling cannot pick: what the ray then finds counts in full.
+        float bouncePdf = 0;
+        for (int depth = 0; depth < PathTracer.MaxDepth; depth++)
+        {
+            Scene.Intersect(ref ray);
+            if (!ray.Hit) return radiance + throughput * Scene.environment;
+            Material material = Scene.GetMaterial(ray);
+            if (material.isLight)
+            {
+                radiance += throughput * Scene.Emittance(ray) * BounceWeight(bouncePdf, Scene.LightPdf(ray));
+                if (!material.reflects) return radiance;
+            }
+            if (Scene.MaxDepth >= 0 && depth + 2 > Scene.MaxDepth) return radiance;
+            Lobe lobe = material.ChooseLobe(rng.RandomFloat());
+            if (lobe == Lobe.Diffuse)
+            {
+                if (ray.backFacing && !material.twoSided) return radiance;
+                // next event estimation: the light this vertex gets straight from a light, before the path goes on
+                if (Scene.lightCount > 0) radiance += throughput * LightSampled(ray, material, ref rng);
+            }
+            float survival = MathF.Min(1f, MaxComponent(material.albedo));
+            if (rng.RandomFloat() >= survival) return radiance;
+            throughput *= material.albedo / survival;
+            switch (lobe)
+            {
+                case Lobe.Mirror:
+                    if (ray.backFacing && !material.twoSided) return radiance;
+                    ray = Scattering.Reflected(ray);
+                    bouncePdf = 0;
+                    continue;
+                case Lobe.Dielectric:
+                    ray = Scattering.ThroughDielectric(ray, material, ref rng, out float crossing);
+                    throughput *= crossing;
+                    bouncePdf = 0;
+                    continue;
+            }
+            // a cosine-distributed bounce: BRDF (albedo / pi) times cos_i over the density cos_i / pi leaves the albedo,
+            // which is already in the throughput
+            Vector3 R = CosineWeightedDiffuseReflection(ray.N, ref rng);
+            bouncePdf = CosineWeightedPdf(Vector3.Dot(ray.N, R));
+            Vector3 I = ray.I;
+            ray = new Ray(I + R * EpsilonAt(I), R);
+        }
+        return radiance;
+    }
+
+    /// <summary>
+    /// Method 2's estimate at the diffuse hit of <paramref name="ray"/> (see <see cref="Method2"/>), weighed against the
+    /// bounce that could have found the same point: BRDF * Le * cos_i / p_light * w_light.
+    /// </summary>
+    private Vector3 LightSampled(in Ray ray, Material material, ref Rng rng)
+    {
+        Vector3 I = ray.I;
+        LightPoint light = Scene.RandomPointOnLight(ref rng);
+        Vector3 L = light.P - I;
+        float dist = L.Length();
+        L /= dist;
+        float cos_o = Vector3.Dot(-L, light.lightNormal);
+        float cos_i = Vector3.Dot(L, ray.N);
+        if (cos_o <= 0 || cos_i <= 0) return BLACK;
+        float epsilon = MathF.Max(EpsilonAt(I), EpsilonAt(light.P));
+        if (Scene.IsOccluded(new Ray(I + epsilon * L, L, dist - 2 * epsilon))) return BLACK;
+        float lightPdf = dist * dist / (Scene.lightCount * light.LIGHTAREA * cos_o);
+        float bsdfPdf = CosineWeightedPdf(cos_i);
+        return material.diffuse * INVPI * light.lightColor * (cos_i / lightPdf * Weight(lightPdf, bsdfPdf));
+    }
+
+    /// <summary>The weight of a light found by a bounce of density <paramref name="bouncePdf"/> (0: not by a diffuse bounce, weight 1).</summary>
+    private float BounceWeight(float bouncePdf, float lightPdf) => bouncePdf == 0 ? 1 : Weight(bouncePdf, lightPdf);
+
+    /// <summary>
+    /// The weight of a sample drawn with density <paramref name="pdf"/> where the other strategy has <paramref name="otherPdf"/>:
+    /// the power heuristic. The two weights of one path must add up to one, or its light is counted twice or not at all.
+    /// </summary>
+    protected virtual float Weight(float pdf, float otherPdf) => PowerHeuristic(pdf, otherPdf);
+
+    /// <summary>Veach's power heuristic (exponent 2) for a sample of density <paramref name="a"/> against the other strategy's <paramref name="b"/>.</summary>
+    public static float PowerHeuristic(float a, float b) => a * a / (a * a + b * b);
+}

@@ -1,0 +1,143 @@
+using System.Numerics;
+using PathTracing.Imaging;
+using PathTracing.Kernels;
+using PathTracing.Rendering;
+using PathTracing.Scenes.BuiltIn;
+
+namespace PathTracing.Tests.Kernels;
+
+/// <summary>
+/// The path tracer with next event estimation and multiple importance sampling (<see cref="NextEventPathTracer"/>) gives
+/// the plain path tracer's image, with far less noise. Its agreement with Mitsuba's references is in <see cref="ReferenceTests"/>.
+/// </summary>
+public class NextEventTests(ITestOutputHelper output)
+{
+    /// <summary>
+    /// The iterative path tracer (1024 spp) and this one (256 spp) agree: |z| &lt; 5 for each of 64 blocks of the green
+    /// channel (with a correct kernel the largest of 64 |z| passes 5 with probability under 1e-4). The scenes: <c>mixed</c>
+    /// has every kind of light, a large dim rectangle just above the floor (the bounce finds it better than light sampling),
+    /// a small bright sphere (light sampling finds it better), a glowing tetrahedron of unequal faces (a mesh light: one pick
+    /// per triangle, whatever its area), a mirror and a glass ball (lights seen in them count in full) and a uniform sky
+    /// (found only by bounces); <c>sphere</c> and <c>mesh</c> have one large light of that kind close to the floor, where
+    /// both strategies count, so that a wrong density of either shifts their weights.
+    /// </summary>
+    [Theory]
+    [InlineData("mixed")]
+    [InlineData("sphere")]
+    [InlineData("mesh")]
+    public void Agrees_with_the_path_tracer_where_each_strategy_wins(string lights)
+    {
+        double worst = Compare(new NextEventPathTracer(Lit(lights)), out Accumulator image);
+        output.WriteLine($"{lights}: largest block |z| between the iterative path tracer and next event estimation: {worst:F2}, mean {image.MeanRadiance():F3}");
+        Assert.True(worst < 5, $"a block differs by {worst:F1} standard errors");
+        Assert.True(image.MeanRadiance() > 0.03, "the scene is lit");
+    }
+
+    /// <summary>Without the weights (both strategies in full) the same comparison fails.</summary>
+    [Fact]
+    public void Without_its_weights_it_disagrees_with_the_path_tracer()
+    {
+        double broken = Compare(new NextEventWithoutMis(Lit("mixed")), out _);
+        output.WriteLine($"largest block |z| without the weights: {broken:F2}");
+        Assert.True(broken > 5, $"counting lights twice gives a largest block |z| of only {broken:F1}");
+    }
+
+    /// <summary>
+    /// <see cref="Scene.LightPdf"/> is the density of light sampling, measured two ways from a point among the lights of the
+    /// <c>mixed</c> scene (a rectangle, two spheres, four triangles of a mesh, and a mirror and a glass ball in the way): the solid
+    /// angle of the lights' fronts in sight is 4 pi times the share of uniform directions that meet one, and it is also the mean
+    /// over light samples of 1 / LightPdf for each sampled point in sight (each has density LightPdf, so each stands for that
+    /// much solid angle). Both estimates are bounded, so their standard errors hold; |z| &lt; 4 at 2^20 samples each (a
+    /// correct density fails it with probability 6e-5). Measured: z 0.76; with a sphere light's cosine left out of the density, z 17.
+    /// </summary>
+    [Fact]
+    public void LightPdf_is_the_density_with_which_light_sampling_picks_a_direction()
+    {
+        Scene scene = Lit("mixed").Prepare();
+        Vector3 x = new(0.1f, 1.2f, 0.2f);
+        var rng = new Rng(11);
+        const int n = 1 << 20;
+        int hits = 0;
+        for (int i = 0; i < n; i++)
+        {
+            var ray = new Ray(x, RTTools.UniformSphere(ref rng));
+            scene.Intersect(ref ray);
+            if (ray.Hit && scene.GetMaterial(ray).isLight && !ray.backFacing) hits++;
+        }
+        double share = (double)hits / n;
+        double byDirections = 4 * Math.PI * share, directionsError = 4 * Math.PI * Math.Sqrt(share * (1 - share) / n);
+        double sum = 0, sumOfSquares = 0;
+        for (int i = 0; i < n; i++)
+        {
+            LightPoint light = scene.RandomPointOnLight(ref rng);
+            Vector3 L = light.P - x;
+            float dist = L.Length();
+            L /= dist;
+            if (Vector3.Dot(-L, light.lightNormal) <= 0) continue;
+            var ray = new Ray(x, L, dist * 1.001f);
+            scene.Intersect(ref ray);
+            if (ray.objIdx != light.objIdx || ray.t < dist * 0.999f) continue; // something is in the way
+            double solidAngle = 1 / scene.LightPdf(ray);
+            sum += solidAngle;
+            sumOfSquares += solidAngle * solidAngle;
+        }
+        double bySampling = sum / n, samplingError = Math.Sqrt((sumOfSquares / n - bySampling * bySampling) / n);
+        double z = (bySampling - byDirections) / Math.Sqrt(directionsError * directionsError + samplingError * samplingError);
+        output.WriteLine($"solid angle of the lights in sight: {byDirections:F5} +- {directionsError:F5} by directions, {bySampling:F5} +- {samplingError:F5} by light sampling, z {z:F2}");
+        Assert.True(Math.Abs(z) < 4, $"light sampling's density disagrees with the solid angle it covers: z = {z:F2}");
+        Assert.True(byDirections > 0.05, "the point sees the lights");
+    }
+
+    private static double Compare(IKernel kernel, out Accumulator image)
+    {
+        const int size = 32;
+        Accumulator paths = FrameRenderer.Render(new IterativePathTracer(kernel.Scene), kernel.Scene.Camera, size, size, 1024, seed: 7);
+        image = FrameRenderer.Render(kernel, kernel.Scene.Camera, size, size, 256, seed: 8);
+        return ConvergenceTests.LargestBlockZ(paths, image);
+    }
+
+    /// <summary>
+    /// The point of the kernel: at equal samples per pixel on cornell its mean squared error against Mitsuba's converged
+    /// path-traced image, over the pixels that do not see the light, is a fraction of the plain path tracer's. Measured:
+    /// the plain one's error is about 200 times this one's at 16 spp with these seeds; the assertion asks for 50, so only a real
+    /// loss of the advantage fails it.
+    /// </summary>
+    [Fact]
+    public void Has_far_lower_error_than_the_path_tracer_at_equal_samples()
+    {
+        Scene scene = Cornell.Create();
+        double ratio = ConvergenceTests.SquaredErrorRatio(new PathTracer(scene), new NextEventPathTracer(scene), "cbox-boxes.path.pfm", 16);
+        output.WriteLine($"mean squared error path tracer / next event estimation on cornell at 16 spp: {ratio:F1}");
+        Assert.True(ratio > 50, $"the path tracer's squared error is only {ratio:F1} times next event estimation's");
+    }
+
+    private static Scene Lit(string lights)
+    {
+        var scene = new Scene(lights + " lights")
+        {
+            Camera = new Camera(new Vector3(0, 3, 3), new Vector3(0, 0, 0), Vector3.UnitY, 50),
+        };
+        scene.Add(new Rectangle(new Vector3(-2, 0, 2), new Vector3(4, 0, 0), new Vector3(0, 0, -4)), Material.Diffuse(new Vector3(0.7f)));
+        Vector3[] corners = [new(-1.2f, 0.3f, -1.2f), new(-0.4f, 0.3f, -1.1f), new(-0.9f, 0.3f, -0.5f), new(-0.85f, 0.8f, -0.95f)];
+        var tetrahedron = new Mesh(corners, [0, 1, 2, 0, 3, 1, 1, 3, 2, 2, 3, 0]);
+        switch (lights)
+        {
+            case "sphere":
+                scene.Add(new Sphere(new Vector3(0.2f, 0.55f, -0.3f), 0.45f), Material.Light(new Vector3(1.5f, 1.5f, 1)));
+                break;
+            case "mesh":
+                scene.Add(tetrahedron.Transformed(Matrix4x4.CreateScale(1.5f) * Matrix4x4.CreateTranslation(1.2f, -0.3f, 1)), Material.Light(new Vector3(2, 1, 1)));
+                break;
+            default:
+                scene.environment = new Vector3(0.2f);
+                // facing down (Cross(x, z) = -y), a third of a unit above the floor
+                scene.Add(new Rectangle(new Vector3(-1.6f, 0.3f, -0.2f), new Vector3(1.4f, 0, 0), new Vector3(0, 0, 1.4f)), Material.Light(new Vector3(1, 1, 1.5f)));
+                scene.Add(new Sphere(new Vector3(0.9f, 0.6f, 0.4f), 0.08f), Material.Light(new Vector3(40, 30, 20)));
+                scene.Add(tetrahedron, Material.Light(new Vector3(3, 1, 1)));
+                scene.Add(new Sphere(new Vector3(0.5f, 0.35f, -0.6f), 0.3f), Material.Mirror(new Vector3(0.9f)));
+                scene.Add(new Sphere(new Vector3(-0.3f, 0.3f, 0.9f), 0.25f), Material.Glass());
+                break;
+        }
+        return scene;
+    }
+}
