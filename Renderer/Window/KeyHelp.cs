@@ -5,7 +5,7 @@ public static class KeyHelp
 {
     public static IReadOnlyList<(string Keys, string Action)> Keys { get; } =
     [
-        ("1..9", "pick a kernel (split screen: left half; Shift+1..9: right half); resets"),
+        ("1..9, 0", "pick a kernel, 0 the tenth (split screen: left half; Shift+1..9, 0: right half); resets"),
         ("W A S D Q E", "move the camera: forward, left, back, right, down, up; resets"),
         ("arrow keys", "turn the camera; resets"),
         ("Space", "pause / continue"),

@@ -156,6 +156,10 @@ public sealed class LiveSession : IDisposable
                 case >= Key.Keypad1 and <= Key.Keypad9:
                     used = PickKernel(key - Key.Keypad1, shift);
                     break;
+                // 0 comes after 9 on a keyboard's number row: the tenth kernel
+                case Key.Number0 or Key.Keypad0:
+                    used = PickKernel(9, shift);
+                    break;
                 case Key.W: Move(new Vector3(0, 0, 1)); break;
                 case Key.S: Move(new Vector3(0, 0, -1)); break;
                 case Key.A: Move(new Vector3(-1, 0, 0)); break;

@@ -61,6 +61,8 @@ public sealed class LiveSessionTests : IDisposable
     [Fact]
     public void Number_keys_pick_a_kernel_from_the_registry_and_restart_the_average()
     {
+        // the students' five kernels after the framework's five, as the program registers them: ten kernels for ten keys
+        KernelRegistry.AddAssembly(typeof(PathTracing.Assignments.AssignmentsAssembly).Assembly);
         using var session = Session();
         Steps(session, 3);
         Assert.True(session.HandleKey(Key.Number1));
@@ -68,14 +70,13 @@ public sealed class LiveSessionTests : IDisposable
         session.Step();
         Assert.Equal(1, session.LeftAccumulator.SamplesPerPixel);
         Assert.Equal(KernelRegistry.All[0].Name, session.Stats.Kernel);
-        // Keys 1..9 reach the first nine kernels; a number beyond the registered kernels does nothing.
+        // Keys 1..9 reach the first nine kernels, and 0, after 9 on the keyboard, the tenth.
         Assert.True(session.HandleKey(Key.Number2));
         Assert.Equal(KernelRegistry.All[1].Name, session.KernelName);
-        if (KernelRegistry.All.Count < 9)
-        {
-            Assert.False(session.HandleKey(Key.Number9));
-            Assert.Equal(KernelRegistry.All[1].Name, session.KernelName);
-        }
+        Assert.True(session.HandleKey(Key.Number9));
+        Assert.Equal(KernelRegistry.All[8].Name, session.KernelName);
+        Assert.True(session.HandleKey(Key.Number0));
+        Assert.Equal(KernelRegistry.All[9].Name, session.KernelName);
     }
 
     [Fact]
