@@ -11,6 +11,7 @@ public class DeterminismTests
     [InlineData("lecture", "pathtracer")]
     [InlineData("cornell", "method1")]
     [InlineData("cornell", "method2")]
+    [InlineData("lecture", "pathtracer.nee")]
     public void One_thread_and_all_threads_render_the_same_bytes(string sceneName, string kernelName)
     {
         Scene scene = SceneLibrary.Load(sceneName);
