@@ -83,9 +83,12 @@ public class NextEventPathTracer(Scene scene) : Kernel(scene)
         Vector3 L = light.P - I;
         float dist = L.Length();
         L /= dist;
-        float cos_o = Vector3.Dot(-L, light.lightNormal);
+        // The light emits towards I where its shading normal faces I, as a ray from I would find it (Scene.Intersect);
+        // the density of the point, per solid angle, is by the surface's own cosine, which on a smooth mesh can face away.
+        float cos_o = MathF.Abs(Vector3.Dot(L, light.lightNormal));
         float cos_i = Vector3.Dot(L, ray.N);
-        if (cos_o <= 0 || cos_i <= 0) return BLACK;
+        // written so that a NaN (a light point at I) is refused too
+        if (!(Vector3.Dot(-L, light.shadingNormal) > 0) || !(cos_i > 0) || !(cos_o > 0)) return BLACK;
         float epsilon = MathF.Max(EpsilonAt(I), EpsilonAt(light.P));
         if (Scene.IsOccluded(new Ray(I + epsilon * L, L, dist - 2 * epsilon))) return BLACK;
         float lightPdf = dist * dist / (Scene.lightCount * light.LIGHTAREA * cos_o);
@@ -102,6 +105,14 @@ public class NextEventPathTracer(Scene scene) : Kernel(scene)
     /// </summary>
     protected virtual float Weight(float pdf, float otherPdf) => PowerHeuristic(pdf, otherPdf);
 
-    /// <summary>Veach's power heuristic (exponent 2) for a sample of density <paramref name="a"/> against the other strategy's <paramref name="b"/>.</summary>
-    public static float PowerHeuristic(float a, float b) => a * a / (a * a + b * b);
+    /// <summary>
+    /// Veach's power heuristic (exponent 2) for a sample of density <paramref name="a"/> against the other strategy's
+    /// <paramref name="b"/>: a^2 / (a^2 + b^2), written as 1 / (1 + (b / a)^2), which gives 1 for an infinite a and 0 for an
+    /// infinite b where a^2 overflows to NaN (a light triangle of nearly no area has a density near 1e20 per steradian).
+    /// </summary>
+    public static float PowerHeuristic(float a, float b)
+    {
+        float r = b / a;
+        return 1 / (1 + r * r);
+    }
 }

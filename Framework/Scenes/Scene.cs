@@ -166,12 +166,7 @@ public sealed class Scene
             // Where the corners have normals (a smooth mesh), the side that was hit is the interpolated normal's side, as
             // in Mitsuba, whose one-sided materials and lights answer by the shading frame: near a coarse mesh's outline
             // a ray can meet a triangle's front where its interpolated normal faces away, and Mitsuba shows black there.
-            if (info.CornerNormals >= 0)
-            {
-                float w = 1 - ray.u - ray.v;
-                shading = Vector3.Normalize(w * cornerNormals[info.CornerNormals] + ray.u * cornerNormals[info.CornerNormals + 1]
-                    + ray.v * cornerNormals[info.CornerNormals + 2]);
-            }
+            if (info.CornerNormals >= 0) shading = InterpolatedNormal(info.CornerNormals, ray.u, ray.v);
             SetNormal(ref ray, shading);
         }
         else if (planeHit >= 0)
@@ -191,6 +186,14 @@ public sealed class Scene
             ? (info.Inward ? -1 : 1) * Vector3.Normalize(I - bvh.Primitives[prim].A)
             : info.Normal;
     }
+
+    /// <summary>
+    /// A smooth mesh triangle's normal at barycentrics (<paramref name="u"/>, <paramref name="v"/>) (the weights of its edges E1 and
+    /// E2, as the intersection test gives them), interpolated from its corners' normals, which start at <paramref name="corners"/>.
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private Vector3 InterpolatedNormal(int corners, float u, float v) =>
+        Vector3.Normalize((1 - u - v) * cornerNormals[corners] + u * cornerNormals[corners + 1] + v * cornerNormals[corners + 2]);
 
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     private static void SetNormal(ref Ray ray, Vector3 shading)
@@ -255,7 +258,7 @@ public sealed class Scene
         ref Primitive p = ref bvh.Primitives[prim];
         ref PrimitiveInfo info = ref infos[prim];
         float r1 = rng.RandomFloat(), r2 = rng.RandomFloat();
-        Vector3 point, normal;
+        Vector3 point, normal, shading;
         switch (p.Kind)
         {
             case PrimitiveKind.Sphere:
@@ -264,18 +267,20 @@ public sealed class Scene
                 normal = new Vector3(s * cosPhi, s * sinPhi, z);
                 point = p.A + MathF.Sqrt(p.RadiusSquared) * normal;
                 if (info.Inward) normal = -normal;
+                shading = normal;
                 break;
             case PrimitiveKind.Quad:
                 point = p.A + r1 * p.E1 + r2 * p.E2;
-                normal = info.Normal;
+                shading = normal = info.Normal;
                 break;
             default:
-                float su = MathF.Sqrt(r1);
-                point = p.A + su * (1 - r2) * p.E1 + su * r2 * p.E2;
+                float su = MathF.Sqrt(r1), u = su * (1 - r2), v = su * r2;
+                point = p.A + u * p.E1 + v * p.E2;
                 normal = info.Normal;
+                shading = info.CornerNormals >= 0 ? InterpolatedNormal(info.CornerNormals, u, v) : normal;
                 break;
         }
-        return new LightPoint(point, normal, lightAreas[pick], materials[info.Material].emittance, info.ObjIdx);
+        return new LightPoint(point, normal, lightAreas[pick], materials[info.Material].emittance, info.ObjIdx, shading);
     }
 
     /// <summary>

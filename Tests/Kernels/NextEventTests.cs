@@ -19,12 +19,24 @@ public class NextEventTests(ITestOutputHelper output)
     /// a small bright sphere (light sampling finds it better), a glowing tetrahedron of unequal faces (a mesh light: one pick
     /// per triangle, whatever its area), a mirror and a glass ball (lights seen in them count in full) and a uniform sky
     /// (found only by bounces); <c>sphere</c> and <c>mesh</c> have one large light of that kind close to the floor, where
-    /// both strategies count, so that a wrong density of either shifts their weights.
+    /// both strategies count, so that a wrong density of either shifts their weights. The others each have light that only
+    /// one way finds, or that must not be found: <c>glass</c> a lamp inside a glass ball and <c>mirror</c> a light that shines
+    /// on the floor only by a mirror (the bounce finds both alone, after glass or a mirror, so it must count in full there);
+    /// <c>back</c> a one-sided surface whose back the camera sees and the light shines on (it must stay black: no light sample
+    /// there); <c>smooth</c> a light of two triangles whose corner normals lean 45 degrees (which side emits is the
+    /// interpolated normal's, for light sampling as for a ray that meets it); <c>sliver</c> a light whose mesh has a triangle of
+    /// edges 1.5e-10 beside its square, under a sky (light sampling picks the sliver a third of the time, at a density near 1e20
+    /// per steradian: the weights must not overflow, or the whole sample is lost).
     /// </summary>
     [Theory]
     [InlineData("mixed")]
     [InlineData("sphere")]
     [InlineData("mesh")]
+    [InlineData("glass")]
+    [InlineData("mirror")]
+    [InlineData("back")]
+    [InlineData("smooth")]
+    [InlineData("sliver")]
     public void Agrees_with_the_path_tracer_where_each_strategy_wins(string lights)
     {
         double worst = Compare(new NextEventPathTracer(Lit(lights)), out Accumulator image);
@@ -91,8 +103,8 @@ public class NextEventTests(ITestOutputHelper output)
     private static double Compare(IKernel kernel, out Accumulator image)
     {
         const int size = 32;
-        Accumulator paths = FrameRenderer.Render(new IterativePathTracer(kernel.Scene), kernel.Scene.Camera, size, size, 1024, seed: 7);
-        image = FrameRenderer.Render(kernel, kernel.Scene.Camera, size, size, 256, seed: 8);
+        Accumulator paths = FrameRenderer.Render(new IterativePathTracer(kernel.Scene), kernel.Scene.Camera, size, size, 4096, seed: 7);
+        image = FrameRenderer.Render(kernel, kernel.Scene.Camera, size, size, 1024, seed: 8);
         return ConvergenceTests.LargestBlockZ(paths, image);
     }
 
@@ -127,6 +139,34 @@ public class NextEventTests(ITestOutputHelper output)
                 break;
             case "mesh":
                 scene.Add(tetrahedron.Transformed(Matrix4x4.CreateScale(1.5f) * Matrix4x4.CreateTranslation(1.2f, -0.3f, 1)), Material.Light(new Vector3(2, 1, 1)));
+                break;
+            case "glass":
+                scene.Add(new Sphere(new Vector3(0, 0.6f, 0), 0.15f), Material.Light(new Vector3(20, 20, 15)));
+                scene.Add(new Sphere(new Vector3(0, 0.6f, 0), 0.4f), Material.Glass());
+                break;
+            case "mirror":
+                // a light facing up (Cross(z, x) = +y) under a mirror ceiling over the far half (Cross(x, z) = -y), out of the camera's way
+                scene.Add(new Rectangle(new Vector3(-0.4f, 0.8f, -0.4f), new Vector3(0, 0, 0.8f), new Vector3(0.8f, 0, 0)), Material.Light(new Vector3(4)));
+                scene.Add(new Rectangle(new Vector3(-2, 1.6f, -2), new Vector3(4, 0, 0), new Vector3(0, 0, 2)), Material.Mirror(new Vector3(0.9f)));
+                break;
+            case "back":
+                // a light facing down over a one-sided square whose front faces down too: the camera and the light see its back
+                scene.Add(new Rectangle(new Vector3(-0.6f, 1.2f, -0.6f), new Vector3(1.2f, 0, 0), new Vector3(0, 0, 1.2f)), Material.Light(new Vector3(3)));
+                scene.Add(new Rectangle(new Vector3(-0.5f, 0.5f, -0.5f), new Vector3(1, 0, 0), new Vector3(0, 0, 1)),
+                    new Material { albedo = new Vector3(0.8f), twoSided = false, Name = "one-sided" });
+                break;
+            case "smooth":
+                // a square facing down (both triangles wound so), its corner normals leaning towards +x, and a wall on +x facing -x
+                Vector3[] square = [new(-0.4f, 1, -0.4f), new(0.4f, 1, -0.4f), new(0.4f, 1, 0.4f), new(-0.4f, 1, 0.4f)];
+                Vector3 lean = Vector3.Normalize(new Vector3(1, -1, 0));
+                scene.Add(new Mesh(square, [0, 1, 2, 0, 2, 3], [lean, lean, lean, lean]), Material.Light(new Vector3(5)));
+                scene.Add(new Rectangle(new Vector3(1, 0, -2), new Vector3(0, 0, 4), new Vector3(0, 2, 0)), Material.Diffuse(new Vector3(0.7f)));
+                break;
+            case "sliver":
+                scene.environment = new Vector3(0.5f);
+                // facing down: a square off the middle, and a sliver at the middle, where coordinates that small are exact
+                Vector3[] sliver = [new(0.2f, 1, -0.4f), new(1, 1, -0.4f), new(1, 1, 0.4f), new(0.2f, 1, 0.4f), new(0, 1, 0), new(1.5e-10f, 1, 0), new(0, 1, 1.5e-10f)];
+                scene.Add(new Mesh(sliver, [0, 1, 2, 0, 2, 3, 4, 5, 6]), Material.Light(new Vector3(4)));
                 break;
             default:
                 scene.environment = new Vector3(0.2f);
