@@ -141,7 +141,7 @@ internal sealed class MitsubaContext(string file)
     }
 
     /// <summary>A point from <c>x</c>, <c>y</c>, <c>z</c> attributes (missing ones <paramref name="missing"/>) or from a <c>value</c> of three numbers.</summary>
-    public Vector3 PointAttributes(XElement element, float missing, bool allowOneValue = false)
+    public Vector3 PointAttributes(XElement element, float missing, bool allowOneValue = false, bool needAll = false)
     {
         string? value = Attribute(element, "value");
         if (value is not null)
@@ -150,6 +150,9 @@ internal sealed class MitsubaContext(string file)
                 throw Error(element, $"<{element.Name.LocalName}> has both 'value' and x/y/z");
             return Triple(element, "value", value, allowOneValue);
         }
+        if (needAll)
+            foreach (string axis in (string[])["x", "y", "z"])
+                if (element.Attribute(axis) is null) throw Error(element, $"<{element.Name.LocalName}> needs x, y and z (or a 'value'); '{axis}' is missing");
         return new Vector3(Component(element, "x", missing), Component(element, "y", missing), Component(element, "z", missing));
     }
 

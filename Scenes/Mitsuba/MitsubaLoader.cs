@@ -78,6 +78,8 @@ public static class MitsubaLoader
         private readonly Dictionary<XElement, Material> materials = new();
         private readonly HashSet<XElement> building = new();
         private readonly Dictionary<(string, bool, Matrix4x4), Mesh> meshes = new();
+        /// <summary>The environment emitter read so far: a scene has at most one.</summary>
+        private XElement? environment;
 
         public Scene Build(XDocument document)
         {
@@ -92,7 +94,8 @@ public static class MitsubaLoader
                     context.AddId(e);
 
             var scene = new Scene(Path.GetFileNameWithoutExtension(path)) { Source = path, DefaultKernel = PathTracing.Kernels.KernelRegistry.DefaultName };
-            bool haveSensor = false, haveIntegrator = false;
+            bool haveSensor = false;
+            XElement? integrator = null;
             foreach (XElement element in root.Elements())
             {
                 switch (element.Name.LocalName)
@@ -100,9 +103,11 @@ public static class MitsubaLoader
                     case "default":
                         break;
                     case "integrator":
-                        if (haveIntegrator) context.Warn(element, "a second <integrator>; the first one is used");
-                        else scene.DefaultKernel = Integrator(element, scene);
-                        haveIntegrator = true;
+                        // Mitsuba refuses a second integrator (it keeps one), where it allows several sensors.
+                        if (integrator is not null)
+                            throw context.Error(element, $"a second <integrator> (the first is on line {MitsubaContext.Line(integrator)}); a scene has one");
+                        scene.DefaultKernel = Integrator(element, scene);
+                        integrator = element;
                         break;
                     case "sensor":
                         if (haveSensor) context.Warn(element, "a second <sensor>; the first one is used");
@@ -123,9 +128,11 @@ public static class MitsubaLoader
                         context.Resolve(element, null);
                         context.Warn(element, "a <ref> directly inside <scene> adds nothing; ignored");
                         break;
-                    case "film" or "sampler":
-                        // Mitsuba keeps such an object among the scene's children, where nothing reads it.
-                        context.Warn(element, $"a <{element.Name.LocalName}> directly inside <scene>, not inside the <sensor>, has no effect (as in Mitsuba); ignored");
+                    case "film" or "sampler" or "rfilter":
+                        // One with an id is for the sensor or film that refs it, which reads it there. Mitsuba keeps one without
+                        // among the scene's children, where nothing reads it.
+                        if (element.Attribute("id") is null)
+                            context.Warn(element, $"a <{element.Name.LocalName}> directly inside <scene>, without an id that something could <ref>, has no effect (as in Mitsuba); ignored");
                         break;
                     default:
                         throw context.Error(element, $"<{MitsubaContext.Shorten(element.Name.LocalName)}> is not supported inside <scene>; expected integrator, sensor, bsdf, shape, emitter or default");
@@ -267,6 +274,12 @@ public static class MitsubaLoader
                 _ => throw context.Error(element, $"fov_axis \"{MitsubaContext.Shorten(axisName)}\" is not one of x, y, diagonal, smaller, larger"),
             };
             Matrix4x4 toWorld = plugin.Transform("to_world");
+            // Mitsuba refuses a camera to_world that scales or shears (perspective.cpp, by transform.h's has_scale: its
+            // rotation part times its transpose must be the identity to 1e-3); a mirror is allowed.
+            for (int i = 0; i < 3; i++)
+                for (int j = i; j < 3; j++)
+                    if (MathF.Abs(Vector3.Dot(Column(toWorld, i), Column(toWorld, j)) - (i == j ? 1 : 0)) > 1e-3f)
+                        throw context.Error(plugin.At("to_world"), "a sensor's to_world may only rotate, mirror and move the camera, not scale or shear it (as in Mitsuba)");
             Vector3 position = Vector3.Transform(Vector3.Zero, toWorld);
             Vector3 forward = Vector3.TransformNormal(Vector3.UnitZ, toWorld);
             Vector3 up = Vector3.TransformNormal(Vector3.UnitY, toWorld);
@@ -278,7 +291,7 @@ public static class MitsubaLoader
             // Mitsuba's sensor without a film has its default one: 768 x 576 (which also sets the aspect the fov
             // is measured with); without a sampler, 4 samples per pixel.
             (scene.DefaultWidth, scene.DefaultHeight, scene.DefaultSamplesPerPixel) = (768, 576, 4);
-            foreach ((XElement film, _) in plugin.ChildrenOf("film")) filter = Film(film, scene);
+            if (plugin.SingleChildOf("film") is XElement film) filter = Film(film, scene);
             // Mitsuba's clipping planes, along the view direction: nothing nearer than 0.01 or farther than 10,000 is seen.
             float near = plugin.Float("near_clip", 1e-2f), far = plugin.Float("far_clip", 1e4f);
             if (!(near > 0) || !float.IsFinite(near)) throw context.Error(plugin.At("near_clip"), $"near_clip {near} must be a positive distance");
@@ -291,9 +304,15 @@ public static class MitsubaLoader
             {
                 throw context.Error(element, $"bad sensor: {e.Message}");
             }
-            foreach ((XElement sampler, _) in plugin.ChildrenOf("sampler")) Sampler(sampler, scene);
+            if (plugin.SingleChildOf("sampler") is XElement sampler) Sampler(sampler, scene);
             plugin.WarnUnused();
         }
+
+        /// <summary>
+        /// Column <paramref name="k"/> of the rotation part of <paramref name="m"/> (a row of the column-vector matrix Mitsuba stores), as a
+        /// dot product with another: <c>Dot(Column(m, i), Column(m, j))</c> is entry (i, j) of Mitsuba's M M^T.
+        /// </summary>
+        private static Vector3 Column(Matrix4x4 m, int k) => new(m[0, k], m[1, k], m[2, k]);
 
         /// <summary>The film's size and its pixel filter (Mitsuba's default, a Gaussian of standard deviation 0.5, when it names none).</summary>
         private PixelFilter Film(XElement element, Scene scene)
@@ -309,10 +328,16 @@ public static class MitsubaLoader
             foreach ((string crop, int whole) in crops)
                 if (plugin.Has(crop) && plugin.Integer(crop, whole, 0, MaxFilmSize) != whole)
                     throw context.Error(plugin.At(crop), $"{crop} is not supported; the whole film is rendered");
+            // How Mitsuba would store the image: checked as Mitsuba checks them (hdrfilm.cpp); the renderer writes RGB, as
+            // PNG or PFM by the output's name. A luminance or XYZ film is an RGB one here, which gets a warning.
+            FilmFormat(plugin, "file_format", "openexr", ["openexr", "exr", "rgbe", "pfm"]);
+            FilmFormat(plugin, "component_format", "float16", ["float16", "float32", "uint32"]);
+            string pixels = FilmFormat(plugin, "pixel_format", "rgb", ["rgb", "rgba", "luminance", "luminance_alpha", "xyz", "xyza"]);
+            if (pixels != "rgb") context.Warn(plugin.At("pixel_format"), $"pixel_format \"{pixels}\" is not supported; the image is RGB");
             // Samples outside the film, for its edge pixels' filters (Mitsuba's default: none).
             bool border = plugin.Boolean("sample_border", false);
             PixelFilter pixelFilter = PixelFilter.Gaussian(sampleBorder: border);
-            foreach ((XElement filter, _) in plugin.ChildrenOf("rfilter"))
+            if (plugin.SingleChildOf("rfilter") is XElement filter)
             {
                 var rfilter = new MitsubaPlugin(context, filter);
                 rfilter.CheckChildren();
@@ -321,9 +346,14 @@ public static class MitsubaLoader
                     pixelFilter = rfilter.Type switch
                     {
                         "box" => PixelFilter.Box,
+                        // Mitsuba takes any filter half a pixel wide for the box, and its film then does without one
+                        // (rfilter.cpp's is_box_filter; imageblock.cpp): a Gaussian's radius is 4 standard deviations.
+                        "gaussian" when 4 * rfilter.Float("stddev", 0.5f) == 0.5f => PixelFilter.Box,
                         "gaussian" => PixelFilter.Gaussian(rfilter.Float("stddev", 0.5f), border),
+                        "tent" when rfilter.Float("radius", 1f) == 0.5f => PixelFilter.Box,
                         "tent" => PixelFilter.Tent(rfilter.Float("radius", 1f), border),
-                        _ => NearestFilter(filter, rfilter.Type, border),
+                        "mitchell" or "catmullrom" or "lanczos" => NearestFilter(filter, rfilter.Type, border),
+                        _ => throw UnsupportedType(context, rfilter, "box", "gaussian", "tent"),
                     };
                 }
                 catch (ArgumentException e)
@@ -334,6 +364,15 @@ public static class MitsubaLoader
             }
             plugin.WarnUnused();
             return pixelFilter;
+        }
+
+        /// <summary>One of a film's storage formats, in lower case as Mitsuba compares it; a value Mitsuba does not know is an error.</summary>
+        private string FilmFormat(MitsubaPlugin plugin, string name, string fallback, string[] known)
+        {
+            string value = (plugin.String(name) ?? fallback).ToLowerInvariant();
+            if (!known.Contains(value))
+                throw context.Error(plugin.At(name), $"{name} \"{MitsubaContext.Shorten(value)}\" is not one of {string.Join(", ", known)}");
+            return value;
         }
 
         /// <summary>
@@ -350,10 +389,48 @@ public static class MitsubaLoader
         {
             var plugin = new MitsubaPlugin(context, element);
             plugin.CheckChildren();
+            int count = plugin.Integer("sample_count", 4, 1, MaxSampleCount);
+            // Mitsuba's other samplers stratify, and round the count up to fill their grids (each set_sample_count).
+            int rounded = plugin.Type switch
+            {
+                "independent" => count,
+                "stratified" => Square((int)Math.Ceiling(Math.Sqrt(count) - 1e-9)),
+                "multijitter" => (int)Math.Sqrt(count) * (int)Math.Ceiling(count / Math.Floor(Math.Sqrt(count))),
+                "orthogonal" => Square(SmallestPrimeWithSquareAtLeast(count)),
+                "ldsampler" => Square(SmallestPowerOfTwoWithSquareAtLeast(count)),
+                _ => throw UnsupportedType(context, plugin, "independent"),
+            };
             if (plugin.Type != "independent")
-                context.Warn(element, $"sampler \"{MitsubaContext.Shorten(plugin.Type)}\" is not supported; samples are independent");
-            scene.DefaultSamplesPerPixel = plugin.Integer("sample_count", 4, 1, MaxSampleCount);
+                context.Warn(element, $"sampler \"{plugin.Type}\" is not supported; samples are independent" +
+                    (rounded != count ? $", {rounded} a pixel (its sample_count {count} rounded up as Mitsuba rounds it)" : ""));
+            if (rounded > MaxSampleCount) throw context.Error(plugin.At("sample_count"), $"sample_count {count} rounds up to {rounded}, more than {MaxSampleCount}");
+            scene.DefaultSamplesPerPixel = rounded;
             plugin.WarnUnused();
+        }
+
+        private static int Square(int n) => n * n;
+
+        /// <summary>Mitsuba's orthogonal sampler's grid: the smallest prime (from 2) whose square holds <paramref name="count"/>.</summary>
+        private static int SmallestPrimeWithSquareAtLeast(int count)
+        {
+            int p = 2;
+            while (p * p < count || !IsPrime(p)) p++;
+            return p;
+        }
+
+        private static bool IsPrime(int n)
+        {
+            for (int d = 2; d * d <= n; d++)
+                if (n % d == 0) return false;
+            return true;
+        }
+
+        /// <summary>Mitsuba's ldsampler's grid: the smallest power of two (from 2) whose square holds <paramref name="count"/>.</summary>
+        private static int SmallestPowerOfTwoWithSquareAtLeast(int count)
+        {
+            int r = 2;
+            while (r * r < count) r *= 2;
+            return r;
         }
 
         /// <summary>A BSDF as a framework material, made once per element however many shapes refer to it.</summary>
@@ -399,12 +476,18 @@ public static class MitsubaLoader
                     if (nested.Count is not (1 or 2))
                         throw context.Error(element, $"twosided needs one nested <bsdf> (both sides) or two (front, back), found {nested.Count}");
                     material = Material(nested[0].Target).With(twoSided: true, name: name);
+                    // Mitsuba's twosided refuses a BSDF that transmits light, unless allow_transmission, with which both sides
+                    // of the glass would be its outside: not how glass is drawn here, so refused as well.
+                    bool allowTransmission = plugin.Boolean("allow_transmission", false);
+                    for (int side = 0; side < nested.Count; side++)
+                        if (Material(nested[side].Target).refractivity > 0)
+                            throw context.Error(nested[side].At, allowTransmission
+                                ? "a dielectric in a twosided with allow_transmission is not supported (both sides of the glass would be its outside)"
+                                : "a twosided cannot wrap a dielectric (Mitsuba: only materials without a transmission component can be nested)");
                     if (nested.Count == 2)
                     {
                         // As Mitsuba's twosided: the second is the back, which meets a ray there as if it were its front.
                         Material back = Material(nested[1].Target);
-                        if (back.refractivity > 0 || material.refractivity > 0)
-                            throw context.Error(nested[back.refractivity > 0 ? 1 : 0].Target, "a dielectric in a twosided with two sides is not supported (twosided wraps reflecting BSDFs: diffuse, conductor)");
                         if (back.back is not null) throw context.Error(nested[1].Target, "the back of a twosided cannot be a twosided with two sides itself");
                         material = material.With(back: back.With(twoSided: true));
                     }
@@ -533,6 +616,8 @@ public static class MitsubaLoader
             var plugin = new MitsubaPlugin(context, element);
             if (plugin.Type != "area") Unsupported(context, plugin, "area");
             plugin.CheckChildren();
+            if (plugin.Has("to_world"))
+                throw context.Error(plugin.At("to_world"), "an area emitter is placed by its shape; a to_world of its own is not allowed (as in Mitsuba)");
             // Mitsuba's area light emits radiance 1 unless told, from the front only.
             Material light = PathTracing.Material.Light(plugin.Color("radiance", Vector3.One, emitter: true), plugin.Id ?? $"light ({shapeName})");
             plugin.WarnUnused();
@@ -542,7 +627,7 @@ public static class MitsubaLoader
         }
 
         /// <summary>
-        /// A <c>constant</c> emitter: radiance from every direction that leaves the scene (added, if there are several). An
+        /// A <c>constant</c> emitter: radiance from every direction that leaves the scene (one a scene; Mitsuba refuses a second). An
         /// <c>area</c> emitter here is only defined, for the shapes that <c>ref</c> it.
         /// </summary>
         private void Environment(XElement element, Scene scene)
@@ -561,7 +646,11 @@ public static class MitsubaLoader
             plugin.CheckChildren();
             Vector3 radiance = plugin.Color("radiance", Vector3.One, emitter: true);
             if (!(radiance.X >= 0 && radiance.Y >= 0 && radiance.Z >= 0)) throw context.Error(element, $"radiance {radiance} must not be negative");
-            scene.environment += radiance;
+            // Mitsuba takes one environment emitter and refuses a second.
+            if (environment is not null)
+                throw context.Error(element, $"a second environment emitter (the first is on line {MitsubaContext.Line(environment)}); a scene has one");
+            environment = element;
+            scene.environment = radiance;
             plugin.WarnUnused();
         }
 

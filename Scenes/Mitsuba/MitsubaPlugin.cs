@@ -84,6 +84,18 @@ internal sealed class MitsubaPlugin
         return result;
     }
 
+    /// <summary>
+    /// The one nested object of kind <paramref name="tag"/> (a sensor's film, a film's rfilter), or null where there is none;
+    /// a second is an error, as Mitsuba refuses it.
+    /// </summary>
+    public XElement? SingleChildOf(string tag)
+    {
+        var found = ChildrenOf(tag);
+        if (found.Count > 1)
+            throw context.Error(found[1].At, $"a second <{tag}> inside <{Tag} type=\"{Type}\"> (the first is on line {MitsubaContext.Line(found[0].At)}); it takes one");
+        return found.Count == 1 ? found[0].Target : null;
+    }
+
     /// <summary>Fails on a nested object of a kind this plugin does not take (a sensor inside a shape).</summary>
     public void CheckChildren(params string[] allowed)
     {
@@ -169,7 +181,17 @@ internal sealed class MitsubaPlugin
         XElement? e = Get(name, "rgb", "float", "integer", "spectrum");
         if (e is null) return fallback;
         string text = Value(e);
-        if (e.Name.LocalName == "rgb") return Named(name, () => context.Triple(e, "value", text, allowOne: true));
+        if (e.Name.LocalName == "rgb")
+        {
+            Vector3 rgb = Named(name, () => context.Triple(e, "value", text, allowOne: true));
+            // Mitsuba's RGB modes make a BSDF's <rgb> a bounded sRGB texture, which refuses a component outside [0, 1]
+            // (srgb.cpp); an emitter's is unbounded. (A <float> is not bounded, and is taken as it is.)
+            // (A NaN or infinity is left to the material's own check, which names it.)
+            bool finite = float.IsFinite(rgb.X) && float.IsFinite(rgb.Y) && float.IsFinite(rgb.Z);
+            if (!emitter && finite && Vector3.Clamp(rgb, Vector3.Zero, Vector3.One) != rgb)
+                throw context.Error(e, $"{name}: the <rgb> {rgb} of a reflectance must lie in [0, 1], as in Mitsuba (an emitter's radiance may be larger)");
+            return rgb;
+        }
         float[] values = Named(name, () => context.Numbers(e, "value", text));
         if (values.Length != 1)
             throw context.Error(e, $"{name}: only a constant <{e.Name.LocalName}> (one number) is supported; use <rgb> for colours");
@@ -187,8 +209,8 @@ internal sealed class MitsubaPlugin
         XElement? e = Get(name, "point", "vector");
         if (e is null) return fallback;
         context.CheckAttributes(e, "name", "value", "x", "y", "z");
-        // One value stands for all three, as in Mitsuba.
-        return Named(name, () => context.PointAttributes(e, 0, allowOneValue: true));
+        // One value stands for all three, as in Mitsuba; without a value, Mitsuba needs all of x, y and z.
+        return Named(name, () => context.PointAttributes(e, 0, allowOneValue: true, needAll: true));
     }
 
     /// <summary>A <c>transform</c> property (identity when absent).</summary>

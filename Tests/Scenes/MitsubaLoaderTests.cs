@@ -155,16 +155,17 @@ public sealed class MitsubaLoaderTests : IDisposable
     {
         Scene scene = Load("""
             <sensor type="perspective"><string name="something_unknown" value="1"/>
-              <film type="hdrfilm"><string name="pixel_format" value="rgb"/><rfilter type="mitchell"/></film>
+              <film type="hdrfilm"><string name="pixel_format" value="Luminance"/><rfilter type="mitchell"/></film>
               <sampler type="stratified"><integer name="sample_count" value="8"/></sampler>
             </sensor>
             <shape type="sphere" colour="red"/>
             """);
-        Assert.Equal(8, scene.DefaultSamplesPerPixel);
+        // Mitsuba's stratified sampler rounds its count up to a square: 8 becomes 9.
+        Assert.Equal(9, scene.DefaultSamplesPerPixel);
         Assert.Contains(scene.Warnings, w => w.Contains("something_unknown") && w.Contains(":2:"));
-        Assert.Contains(scene.Warnings, w => w.Contains("pixel_format") && w.Contains(":3:"));
+        Assert.Contains(scene.Warnings, w => w.Contains("pixel_format \"luminance\"") && w.Contains(":3:"));
         Assert.Contains(scene.Warnings, w => w.Contains("rfilter \"mitchell\"") && w.Contains("Gaussian"));
-        Assert.Contains(scene.Warnings, w => w.Contains("sampler \"stratified\""));
+        Assert.Contains(scene.Warnings, w => w.Contains("sampler \"stratified\"") && w.Contains("9 a pixel"));
         Assert.Contains(scene.Warnings, w => w.Contains("attribute 'colour'") && w.Contains(":6:"));
         Assert.Single(scene.Objects);
     }
@@ -484,7 +485,7 @@ public sealed class MitsubaLoaderTests : IDisposable
         Assert.Equal(new Vector3(1, 2, 3), Assert.IsType<Sphere>(Only(Load("""<shape type="sphere"><vector name="center" value="1, 2, 3"/></shape>""")).Shape).Center);
         Fails("""<shape type="sphere"><bsdf type="conductor"><string name="material" value="Au"/></bsdf></shape>""", 2, "conductor material \"Au\"");
         Fails("""<shape type="sphere"><bsdf type="plastic"/></shape>""", 2, "<bsdf type=\"plastic\"> is not supported");
-        Fails("""<shape type="sphere"><bsdf type="diffuse"><rgb name="reflectance" value="-1, 0, 0"/></bsdf></shape>""", 2, "albedo");
+        Fails("""<shape type="sphere"><bsdf type="diffuse"><rgb name="reflectance" value="-1, 0, 0"/></bsdf></shape>""", 2, "must lie in [0, 1]");
     }
 
     [Fact]
@@ -537,7 +538,7 @@ public sealed class MitsubaLoaderTests : IDisposable
         Fails("""
             <shape type="rectangle"><bsdf type="twosided"><bsdf type="diffuse"/>
               <bsdf type="dielectric"/></bsdf></shape>
-            """, 3, "a dielectric in a twosided with two sides is not supported");
+            """, 3, "a twosided cannot wrap a dielectric");
         Fails("""<bsdf type="twosided"><bsdf type="diffuse"/><bsdf type="diffuse"/><bsdf type="diffuse"/></bsdf>""", 2, "found 3");
     }
 
@@ -773,13 +774,101 @@ public sealed class MitsubaLoaderTests : IDisposable
         Assert.Equal(0.25f, Assert.IsType<PathTracing.Sphere>(Only(chained).Shape).Radius);
         Scene nested = Load("""<shape type="sphere"><default name="r" value="0.5"/><float name="radius" value="$r"/></shape>""");
         Assert.Equal(0.5f, Assert.IsType<PathTracing.Sphere>(Only(nested).Shape).Radius);
-        // A film or sampler outside the sensor has no effect in Mitsuba: a warning here, not an error.
-        Scene stray = Load("""<film type="hdrfilm"><integer name="width" value="8"/></film><sampler type="independent"/>""");
-        Assert.Equal(2, stray.Warnings.Count(w => w.Contains("directly inside <scene>, not inside the <sensor>, has no effect")));
+        // A film, sampler or rfilter outside the sensor, and without an id to ref it by, has no effect in Mitsuba: a warning here, not an error.
+        Scene stray = Load("""<film type="hdrfilm"><integer name="width" value="8"/></film><sampler type="independent"/><rfilter type="box"/>""");
+        Assert.Equal(3, stray.Warnings.Count(w => w.Contains("directly inside <scene>, without an id that something could <ref>, has no effect")));
         // Defaults nested ten-fold, nine deep, would expand to 10^10 characters: an error at the first attribute too long, not a hang.
         string nestedTenfold = "<default name=\"a0\" value=\"1111111111\"/>\n" + string.Concat(Enumerable.Range(1, 8).Select(i =>
             $"<default name=\"a{i}\" value=\"{string.Concat(Enumerable.Repeat($"$a{i - 1}", 10))}\"/>\n"));
         Fails(nestedTenfold, 6, "expands to more than 65,536 characters");
+    }
+
+    /// <summary>What Mitsuba 3.9.1 keeps one of, a second is an error here as there (a scene may have several sensors, and renders the first).</summary>
+    [Fact]
+    public void A_second_film_sampler_rfilter_integrator_or_environment_is_an_error()
+    {
+        Fails("""
+            <sensor type="perspective"><film type="hdrfilm"/>
+              <film type="hdrfilm"/></sensor>
+            """, 3, "a second <film> inside <sensor type=\"perspective\"> (the first is on line 2)");
+        Fails("""<sensor type="perspective"><sampler type="independent"/><sampler type="independent"/></sensor>""", 2, "a second <sampler>");
+        Fails("""<sensor type="perspective"><film type="hdrfilm"><rfilter type="box"/><rfilter type="tent"/></film></sensor>""", 2, "a second <rfilter>");
+        Fails("""
+            <integrator type="path"/>
+            <integrator type="direct"/>
+            """, 3, "a second <integrator> (the first is on line 2)");
+        Fails("""
+            <emitter type="constant"/>
+            <emitter type="constant"><rgb name="radiance" value="0.5"/></emitter>
+            """, 3, "a second environment emitter");
+        // One of each, a ref'd one among them, is fine.
+        Scene scene = Load("""
+            <rfilter type="tent" id="t"/>
+            <sensor type="perspective"><film type="hdrfilm"><ref id="t"/></film><sampler type="independent"/></sensor>
+            <emitter type="constant"><rgb name="radiance" value="0.5"/></emitter>
+            """);
+        Assert.Equal((1f, "tent (radius 1)"), (scene.Camera.Filter.Radius, scene.Camera.Filter.Name));
+        Assert.Equal(new Vector3(0.5f), scene.environment);
+        Assert.Empty(scene.Warnings);
+    }
+
+    /// <summary>
+    /// Mitsuba's stratifying samplers round sample_count up to fill their grids (the default samples per pixel here), its film
+    /// drops any filter half a pixel wide as the box, and an rfilter or sampler it does not have is an unknown plugin.
+    /// </summary>
+    [Fact]
+    public void Samplers_round_their_counts_and_filters_half_a_pixel_wide_are_the_box_as_in_Mitsuba()
+    {
+        int Count(string type) => Load($"""<sensor type="perspective"><sampler type="{type}"><integer name="sample_count" value="10"/></sampler></sensor>""").DefaultSamplesPerPixel;
+        Assert.Equal((10, 16, 12, 25, 16), (Count("independent"), Count("stratified"), Count("multijitter"), Count("orthogonal"), Count("ldsampler")));
+        Assert.Equal(49, Load("""<sensor type="perspective"><sampler type="orthogonal"><integer name="sample_count" value="26"/></sampler></sensor>""").DefaultSamplesPerPixel);
+        Assert.Equal(64, Load("""<sensor type="perspective"><sampler type="ldsampler"><integer name="sample_count" value="17"/></sampler></sensor>""").DefaultSamplesPerPixel);
+        PixelFilter Filter(string rfilter) => Load($"""<sensor type="perspective"><film type="hdrfilm">{rfilter}</film></sensor>""").Camera.Filter;
+        Assert.True(Filter("""<rfilter type="tent"><float name="radius" value="0.5"/></rfilter>""").IsBox);
+        Assert.True(Filter("""<rfilter type="gaussian"><float name="stddev" value="0.125"/></rfilter>""").IsBox);
+        Assert.False(Filter("""<rfilter type="gaussian"><float name="stddev" value="0.126"/></rfilter>""").IsBox);
+        Fails("""<sensor type="perspective"><film type="hdrfilm"><rfilter type="bogus"/></film></sensor>""", 2, "<rfilter type=\"bogus\"> is not supported");
+        Fails("""<sensor type="perspective"><sampler type="bogus"/></sensor>""", 2, "<sampler type=\"bogus\"> is not supported");
+    }
+
+    /// <summary>The film's formats are checked as Mitsuba checks them; the image is RGB whatever they say.</summary>
+    [Fact]
+    public void Film_formats_Mitsuba_does_not_know_are_errors()
+    {
+        Assert.Empty(Load("""<sensor type="perspective"><film type="hdrfilm"><string name="pixel_format" value="RGB"/><string name="file_format" value="pfm"/><string name="component_format" value="float32"/></film></sensor>""").Warnings);
+        Assert.Contains(Load("""<sensor type="perspective"><film type="hdrfilm"><string name="pixel_format" value="xyz"/></film></sensor>""").Warnings, w => w.Contains("the image is RGB"));
+        Fails("""<sensor type="perspective"><film type="hdrfilm"><string name="pixel_format" value="rgbx"/></film></sensor>""", 2, "pixel_format \"rgbx\" is not one of");
+        Fails("""<sensor type="perspective"><film type="hdrfilm"><string name="file_format" value="png"/></film></sensor>""", 2, "file_format \"png\"");
+        Fails("""<sensor type="perspective"><film type="hdrfilm"><string name="component_format" value="half"/></film></sensor>""", 2, "component_format \"half\"");
+    }
+
+    /// <summary>
+    /// Mitsuba refuses a camera to_world that scales (it would change nothing here, so the file is wrong), a reflectance given as
+    /// an <c>rgb</c> outside [0, 1] (a surface that gives back more light than it gets), glass inside a twosided, and an area
+    /// emitter with a to_world of its own.
+    /// </summary>
+    [Fact]
+    public void What_Mitsuba_refuses_is_refused()
+    {
+        Fails("""
+            <sensor type="perspective"><transform name="to_world">
+              <scale value="2"/><lookat origin="0, 0, 5" target="0, 0, 0" up="0, 1, 0"/></transform></sensor>
+            """, 2, "not scale or shear");
+        Fails("""<sensor type="perspective"><transform name="to_world"><scale y="3"/></transform></sensor>""", 2, "not scale or shear");
+        Assert.True(Load("""<sensor type="perspective"><transform name="to_world"><scale x="-1"/><lookat origin="0, 0, 5" target="0, 0, 0" up="0, 1, 0"/></transform></sensor>""").Camera.Mirrored);
+        Fails("""<shape type="sphere"><bsdf type="diffuse"><rgb name="reflectance" value="1.5, 0.2, 0.2"/></bsdf></shape>""", 2, "must lie in [0, 1]");
+        Fails("""<shape type="sphere"><bsdf type="conductor"><rgb name="specular_reflectance" value="2"/></bsdf></shape>""", 2, "must lie in [0, 1]");
+        Assert.Equal(new Vector3(1.5f), Only(Load("""<shape type="sphere"><bsdf type="diffuse"><float name="reflectance" value="1.5"/></bsdf></shape>""")).Material.albedo);
+        Assert.Equal(new Vector3(5), Only(Load("""<shape type="sphere"><emitter type="area"><rgb name="radiance" value="5"/></emitter></shape>""")).Material.emittance);
+        Fails("""<shape type="sphere"><bsdf type="twosided"><bsdf type="dielectric"/></bsdf></shape>""", 2, "a twosided cannot wrap a dielectric");
+        Fails("""<shape type="sphere"><bsdf type="twosided"><boolean name="allow_transmission" value="true"/><bsdf type="dielectric"/></bsdf></shape>""", 2, "allow_transmission is not supported");
+        Scene allowed = Load("""<shape type="sphere"><bsdf type="twosided"><boolean name="allow_transmission" value="true"/><bsdf type="diffuse"/></bsdf></shape>""");
+        Assert.True(Only(allowed).Material.twoSided);
+        Assert.DoesNotContain(allowed.Warnings, w => w.Contains("allow_transmission"));
+        Fails("""
+            <shape type="sphere"><emitter type="area">
+              <transform name="to_world"><translate x="1"/></transform></emitter></shape>
+            """, 3, "a to_world of its own is not allowed");
     }
 
     [Fact]
@@ -787,7 +876,10 @@ public sealed class MitsubaLoaderTests : IDisposable
     {
         Fails("""<shape type="sphere"><float name="radius" value="abc"/></shape>""", 2, "radius");
         Fails("""<shape type="sphere"><float name="radius" value="NaN"/></shape>""", 2, "not a finite number");
-        Fails("""<shape type="sphere"><point name="center" x="1" y="Infinity"/></shape>""", 2, "not a finite number");
+        Fails("""<shape type="sphere"><point name="center" x="1" y="Infinity" z="0"/></shape>""", 2, "not a finite number");
+        // Mitsuba's parser needs all three of a point's x, y and z (or a value): a missing one is not 0.
+        Fails("""<shape type="sphere"><point name="center" x="1" y="2"/></shape>""", 2, "'z' is missing");
+        Assert.Equal(new Vector3(3), Assert.IsType<PathTracing.Sphere>(Only(Load("""<shape type="sphere"><point name="center" value="3"/></shape>""")).Shape).Center);
         Fails("""<shape type="sphere"><string name="radius" value="1"/></shape>""", 2, "must be <float> or <integer>");
         Fails("""<shape type="sphere"><float name="radius" value="1"/><float name="radius" value="2"/></shape>""", 2, "given twice");
         Fails("""<shape type="sphere"><float name="radius"/></shape>""", 2, "needs a 'value'");
