@@ -60,6 +60,11 @@ internal static class MitsubaTransform
         if (!(axis.Length() > 0) || !float.IsFinite(axis.Length())) throw context.Error(step, "<rotate> needs a non-zero axis (x, y, z)");
         // A unit axis: the same matrix, to the bit, as the C# scenes' Transforms.Rotate (the built-in cornell matches its file).
         if (MathF.Abs(axis.LengthSquared() - 1) <= 1e-6f) return Transforms.Rotate(axis, angle);
+        // Mitsuba also turns normals by this matrix (transform.h's rotate passes it as its own inverse transpose), which is
+        // right only for a rotation: here they are turned by the inverse transpose, perpendicular to the surface, and so
+        // a smooth mesh's or a shape's shading can differ from Mitsuba's.
+        if (MathF.Abs(axis.LengthSquared() - 1) > 1e-3f)
+            context.Warn(step, $"<rotate> about an axis of length {axis.Length():G4}, not 1, also scales and shears (Mitsuba does not normalise the axis, nor does this loader); Mitsuba then turns normals by that matrix, which is not perpendicular to the surface, and this loader does not copy that");
         double radians = angle * Math.PI / 180, s = Math.Sin(radians), c = Math.Cos(radians), k = 1 - c;
         double x = axis.X, y = axis.Y, z = axis.Z;
         // Rows of the matrix acting on column vectors, transposed for System.Numerics's row vectors.

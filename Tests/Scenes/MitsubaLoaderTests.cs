@@ -694,6 +694,11 @@ public sealed class MitsubaLoaderTests : IDisposable
         Near(new Vector3(1, 1, -1), Vector3.TransformNormal(Vector3.UnitX, raw));
         Near(new Vector3(1, 1, 1), Vector3.TransformNormal(Vector3.UnitY, raw));
         Near(new Vector3(1, -1, 0), Vector3.TransformNormal(Vector3.UnitZ, raw));
+        // ... with a warning, as Mitsuba's normals then differ from the ones here; a unit axis gets none.
+        Assert.Contains(Load("""<shape type="cube"><transform name="to_world"><rotate x="1" y="1" angle="90"/></transform></shape>""").Warnings,
+            w => w.Contains("axis of length 1.414") && w.Contains(":2:"));
+        Assert.DoesNotContain(Load("""<shape type="cube"><transform name="to_world"><rotate x="0.6" y="0.8" angle="90"/></transform></shape>""").Warnings,
+            w => w.Contains("<rotate>"));
         // One value for all three axes, on translate and rotate as on scale.
         Assert.Equal(Translate(2, 2, 2), Of("""<translate value="2"/>"""));
         // Nine numbers: the linear part only.
