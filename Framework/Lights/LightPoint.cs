@@ -11,8 +11,8 @@ public readonly struct LightPoint
     /// <summary>The point on the light.</summary>
     public readonly Vector3 P;
     /// <summary>
-    /// The light's unit normal at <see cref="P"/>, on the side it emits: the surface's own (a smooth mesh's triangle's, not the
-    /// normal interpolated from its corners, <see cref="shadingNormal"/>). Method 2 tests and weighs by it, as slide 22 does; on a
+    /// The light's unit normal at <see cref="P"/>: the surface's own (a smooth mesh's triangle's, not the normal interpolated
+    /// from its corners, <see cref="shadingNormal"/>, which decides the side that emits), on the side its front faces. Method 2 tests and weighs by it, as slide 22 does; on a
     /// smooth mesh that is off where the two disagree, for directions within the normals' lean of the light's plane, where the
     /// light's cosine is small: under 0.2% of Method 2's estimate on the 642-vertex icosphere.
     /// </summary>

@@ -37,7 +37,7 @@ internal sealed class MitsubaContext(string file)
     }
 
     /// <summary>"line N", and the file too when it is another than <paramref name="from"/>'s (an included one).</summary>
-    private string Where(XObject at, XObject from) =>
+    public string Where(XObject at, XObject from) =>
         FileOf(at) == FileOf(from) ? $"line {Line(at)}" : $"line {Line(at)} of {FileOf(at)}";
 
     /// <summary>The folder a node's file is in, which paths written in it are relative to.</summary>

@@ -105,7 +105,7 @@ public static class MitsubaLoader
                     case "integrator":
                         // Mitsuba refuses a second integrator (it keeps one), where it allows several sensors.
                         if (integrator is not null)
-                            throw context.Error(element, $"a second <integrator> (the first is on line {MitsubaContext.Line(integrator)}); a scene has one");
+                            throw context.Error(element, $"a second <integrator> (the first is on {context.Where(integrator, element)}); a scene has one");
                         scene.DefaultKernel = Integrator(element, scene);
                         integrator = element;
                         break;
@@ -129,10 +129,10 @@ public static class MitsubaLoader
                         context.Warn(element, "a <ref> directly inside <scene> adds nothing; ignored");
                         break;
                     case "film" or "sampler" or "rfilter":
-                        // One with an id is for the sensor or film that refs it, which reads it there. Mitsuba keeps one without
-                        // among the scene's children, where nothing reads it.
-                        if (element.Attribute("id") is null)
-                            context.Warn(element, $"a <{element.Name.LocalName}> directly inside <scene>, without an id that something could <ref>, has no effect (as in Mitsuba); ignored");
+                        // One with an id is for the sensor or film that refs it, which reads it there. Mitsuba keeps one that
+                        // nothing refs among the scene's children, where nothing reads it.
+                        if (!root.Descendants("ref").Any(r => r.Attribute("id") is XAttribute id && id.Value == element.Attribute("id")?.Value))
+                            context.Warn(element, $"a <{element.Name.LocalName}> directly inside <scene> that nothing <ref>s has no effect (as in Mitsuba); ignored");
                         break;
                     default:
                         throw context.Error(element, $"<{MitsubaContext.Shorten(element.Name.LocalName)}> is not supported inside <scene>; expected integrator, sensor, bsdf, shape, emitter or default");
@@ -353,7 +353,7 @@ public static class MitsubaLoader
                         "tent" when rfilter.Float("radius", 1f) == 0.5f => PixelFilter.Box,
                         "tent" => PixelFilter.Tent(rfilter.Float("radius", 1f), border),
                         "mitchell" or "catmullrom" or "lanczos" => NearestFilter(filter, rfilter.Type, border),
-                        _ => throw UnsupportedType(context, rfilter, "box", "gaussian", "tent"),
+                        _ => throw UnsupportedType(context, rfilter, "box", "gaussian", "tent", "mitchell", "catmullrom", "lanczos"),
                     };
                 }
                 catch (ArgumentException e)
@@ -394,11 +394,11 @@ public static class MitsubaLoader
             int rounded = plugin.Type switch
             {
                 "independent" => count,
-                "stratified" => Square((int)Math.Ceiling(Math.Sqrt(count) - 1e-9)),
-                "multijitter" => (int)Math.Sqrt(count) * (int)Math.Ceiling(count / Math.Floor(Math.Sqrt(count))),
-                "orthogonal" => Square(SmallestPrimeWithSquareAtLeast(count)),
-                "ldsampler" => Square(SmallestPowerOfTwoWithSquareAtLeast(count)),
-                _ => throw UnsupportedType(context, plugin, "independent"),
+                "stratified" => Square(SmallestWithSquareAtLeast(count, 1, r => r + 1)),
+                "multijitter" => Multijittered(count),
+                "orthogonal" => Square(SmallestWithSquareAtLeast(count, 2, NextPrime)),
+                "ldsampler" => Square(SmallestWithSquareAtLeast(count, 2, r => 2 * r)),
+                _ => throw UnsupportedType(context, plugin, "independent", "stratified", "multijitter", "orthogonal", "ldsampler"),
             };
             if (plugin.Type != "independent")
                 context.Warn(element, $"sampler \"{plugin.Type}\" is not supported; samples are independent" +
@@ -410,12 +410,23 @@ public static class MitsubaLoader
 
         private static int Square(int n) => n * n;
 
-        /// <summary>Mitsuba's orthogonal sampler's grid: the smallest prime (from 2) whose square holds <paramref name="count"/>.</summary>
-        private static int SmallestPrimeWithSquareAtLeast(int count)
+        /// <summary>
+        /// A stratifying sampler's grid side, as Mitsuba's set_sample_count loops find it: from <paramref name="start"/>, the
+        /// first side in the sequence <paramref name="next"/> makes (stratified: every number; orthogonal: the primes; ldsampler:
+        /// the powers of two) whose square holds <paramref name="count"/>.
+        /// </summary>
+        private static int SmallestWithSquareAtLeast(int count, int start, Func<int, int> next)
         {
-            int p = 2;
-            while (p * p < count || !IsPrime(p)) p++;
-            return p;
+            int side = start;
+            while (side * side < count) side = next(side);
+            return side;
+        }
+
+        private static int NextPrime(int n)
+        {
+            do n++;
+            while (!IsPrime(n));
+            return n;
         }
 
         private static bool IsPrime(int n)
@@ -425,12 +436,11 @@ public static class MitsubaLoader
             return true;
         }
 
-        /// <summary>Mitsuba's ldsampler's grid: the smallest power of two (from 2) whose square holds <paramref name="count"/>.</summary>
-        private static int SmallestPowerOfTwoWithSquareAtLeast(int count)
+        /// <summary>Mitsuba's multijitter grid: rows the square root of <paramref name="count"/> rounded down, and as many columns as fill it.</summary>
+        private static int Multijittered(int count)
         {
-            int r = 2;
-            while (r * r < count) r *= 2;
-            return r;
+            int rows = (int)MathF.Sqrt(count);
+            return rows * ((count + rows - 1) / rows);
         }
 
         /// <summary>A BSDF as a framework material, made once per element however many shapes refer to it.</summary>
@@ -648,7 +658,7 @@ public static class MitsubaLoader
             if (!(radiance.X >= 0 && radiance.Y >= 0 && radiance.Z >= 0)) throw context.Error(element, $"radiance {radiance} must not be negative");
             // Mitsuba takes one environment emitter and refuses a second.
             if (environment is not null)
-                throw context.Error(element, $"a second environment emitter (the first is on line {MitsubaContext.Line(environment)}); a scene has one");
+                throw context.Error(element, $"a second environment emitter (the first is on {context.Where(environment, element)}); a scene has one");
             environment = element;
             scene.environment = radiance;
             plugin.WarnUnused();

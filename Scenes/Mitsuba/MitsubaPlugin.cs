@@ -92,7 +92,7 @@ internal sealed class MitsubaPlugin
     {
         var found = ChildrenOf(tag);
         if (found.Count > 1)
-            throw context.Error(found[1].At, $"a second <{tag}> inside <{Tag} type=\"{Type}\"> (the first is on line {MitsubaContext.Line(found[0].At)}); it takes one");
+            throw context.Error(found[1].At, $"a second <{tag}> inside <{Tag} type=\"{Type}\"> (the first is on {context.Where(found[0].At, found[1].At)}); it takes one");
         return found.Count == 1 ? found[0].Target : null;
     }
 

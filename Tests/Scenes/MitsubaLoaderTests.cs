@@ -779,9 +779,9 @@ public sealed class MitsubaLoaderTests : IDisposable
         Assert.Equal(0.25f, Assert.IsType<PathTracing.Sphere>(Only(chained).Shape).Radius);
         Scene nested = Load("""<shape type="sphere"><default name="r" value="0.5"/><float name="radius" value="$r"/></shape>""");
         Assert.Equal(0.5f, Assert.IsType<PathTracing.Sphere>(Only(nested).Shape).Radius);
-        // A film, sampler or rfilter outside the sensor, and without an id to ref it by, has no effect in Mitsuba: a warning here, not an error.
-        Scene stray = Load("""<film type="hdrfilm"><integer name="width" value="8"/></film><sampler type="independent"/><rfilter type="box"/>""");
-        Assert.Equal(3, stray.Warnings.Count(w => w.Contains("directly inside <scene>, without an id that something could <ref>, has no effect")));
+        // A film, sampler or rfilter outside the sensor that nothing refs has no effect in Mitsuba: a warning here, not an error.
+        Scene stray = Load("""<film type="hdrfilm"><integer name="width" value="8"/></film><sampler type="independent" id="s"/><rfilter type="box"/>""");
+        Assert.Equal(3, stray.Warnings.Count(w => w.Contains("directly inside <scene> that nothing <ref>s has no effect")));
         // Defaults nested ten-fold, nine deep, would expand to 10^10 characters: an error at the first attribute too long, not a hang.
         string nestedTenfold = "<default name=\"a0\" value=\"1111111111\"/>\n" + string.Concat(Enumerable.Range(1, 8).Select(i =>
             $"<default name=\"a{i}\" value=\"{string.Concat(Enumerable.Repeat($"$a{i - 1}", 10))}\"/>\n"));
@@ -806,6 +806,12 @@ public sealed class MitsubaLoaderTests : IDisposable
             <emitter type="constant"/>
             <emitter type="constant"><rgb name="radiance" value="0.5"/></emitter>
             """, 3, "a second environment emitter");
+        // The first may be in an included file, which the message then names.
+        string part = folder.Write("part.xml", "<scene version=\"3.0.0\">\n\n<integrator type=\"path\"/>\n</scene>\n");
+        Fails("""
+            <include filename="part.xml"/>
+            <integrator type="direct"/>
+            """, 3, $"(the first is on line 3 of {part})");
         // One of each, a ref'd one among them, is fine.
         Scene scene = Load("""
             <rfilter type="tent" id="t"/>
