@@ -276,10 +276,8 @@ public static class MitsubaLoader
             Matrix4x4 toWorld = plugin.Transform("to_world");
             // Mitsuba refuses a camera to_world that scales or shears (perspective.cpp, by transform.h's has_scale: its
             // rotation part times its transpose must be the identity to 1e-3); a mirror is allowed.
-            for (int i = 0; i < 3; i++)
-                for (int j = i; j < 3; j++)
-                    if (MathF.Abs(Vector3.Dot(Column(toWorld, i), Column(toWorld, j)) - (i == j ? 1 : 0)) > 1e-3f)
-                        throw context.Error(plugin.At("to_world"), "a sensor's to_world may only rotate, mirror and move the camera, not scale or shear it (as in Mitsuba)");
+            if (!MitsubaTransform.IsRotationTimes(toWorld, 1, 1e-3f))
+                throw context.Error(plugin.At("to_world"), "a sensor's to_world may only rotate, mirror and move the camera, not scale or shear it (as in Mitsuba)");
             Vector3 position = Vector3.Transform(Vector3.Zero, toWorld);
             Vector3 forward = Vector3.TransformNormal(Vector3.UnitZ, toWorld);
             Vector3 up = Vector3.TransformNormal(Vector3.UnitY, toWorld);
@@ -307,12 +305,6 @@ public static class MitsubaLoader
             if (plugin.SingleChildOf("sampler") is XElement sampler) Sampler(sampler, scene);
             plugin.WarnUnused();
         }
-
-        /// <summary>
-        /// Column <paramref name="k"/> of the rotation part of <paramref name="m"/> (a row of the column-vector matrix Mitsuba stores), as a
-        /// dot product with another: <c>Dot(Column(m, i), Column(m, j))</c> is entry (i, j) of Mitsuba's M M^T.
-        /// </summary>
-        private static Vector3 Column(Matrix4x4 m, int k) => new(m[0, k], m[1, k], m[2, k]);
 
         /// <summary>The film's size and its pixel filter (Mitsuba's default, a Gaussian of standard deviation 0.5, when it names none).</summary>
         private PixelFilter Film(XElement element, Scene scene)
@@ -694,15 +686,11 @@ public static class MitsubaLoader
             bool mirrored = radius < 0;
             radius = MathF.Abs(radius);
             Matrix4x4 m = plugin.Transform("to_world");
-            Vector3 x = new(m.M11, m.M12, m.M13), y = new(m.M21, m.M22, m.M23), z = new(m.M31, m.M32, m.M33);
-            float scale = x.Length();
+            // Mitsuba's radius is the length to_world gives the x axis.
+            float scale = new Vector3(m.M11, m.M12, m.M13).Length();
             if (!(scale > 0) || !float.IsFinite(scale))
                 throw context.Error(plugin.Element, "a sphere's to_world shrinks its x axis to nothing (degenerate sphere)");
-            const float tolerance = 1e-4f;
-            bool similar = MathF.Abs(y.Length() - scale) <= tolerance * scale && MathF.Abs(z.Length() - scale) <= tolerance * scale
-                && MathF.Abs(Vector3.Dot(x, y)) <= tolerance * scale * scale && MathF.Abs(Vector3.Dot(y, z)) <= tolerance * scale * scale
-                && MathF.Abs(Vector3.Dot(z, x)) <= tolerance * scale * scale;
-            if (!similar)
+            if (!MitsubaTransform.IsRotationTimes(m, scale, 1e-4f))
                 context.Warn(plugin.Element, $"a sphere's to_world should only scale uniformly, rotate and translate; as Mitsuba does, the sphere keeps the radius along its x axis ({radius * scale:G5})");
             // As in Mitsuba, a mirroring to_world turns the sphere inside out, and flip_normals turns it back.
             return new PathTracing.Sphere(Vector3.Transform(center, m), radius * scale, inward: FlipNormals(plugin) ^ (m.GetDeterminant() < 0) ^ mirrored);

@@ -47,6 +47,21 @@ internal static class MitsubaTransform
     }
 
     /// <summary>
+    /// True when the linear part of <paramref name="m"/> is a rotation (or a mirror) times <paramref name="scale"/>: Mitsuba's
+    /// A A^T is scale^2 times the identity, each entry to within <paramref name="tolerance"/> scale^2 (transform.h's has_scale is
+    /// this test for scale 1 and tolerance 1e-3). A's rows are the columns of System.Numerics's row-vector matrix.
+    /// </summary>
+    public static bool IsRotationTimes(Matrix4x4 m, float scale, float tolerance)
+    {
+        static Vector3 Column(Matrix4x4 m, int k) => new(m[0, k], m[1, k], m[2, k]);
+        float squared = scale * scale;
+        for (int i = 0; i < 3; i++)
+            for (int j = i; j < 3; j++)
+                if (!(MathF.Abs(Vector3.Dot(Column(m, i), Column(m, j)) - (i == j ? squared : 0)) <= tolerance * squared)) return false;
+        return true;
+    }
+
+    /// <summary>
     /// A right-handed rotation by <c>angle</c> degrees about the axis (<c>x</c>, <c>y</c>, <c>z</c>, or <c>value</c>),
     /// by Rodrigues' formula on the axis as given, as Mitsuba builds it: Mitsuba does not normalise the axis, so
     /// one that is not of unit length also scales and shears, and so it does here.
