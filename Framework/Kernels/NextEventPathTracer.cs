@@ -92,6 +92,8 @@ public class NextEventPathTracer(Scene scene) : Kernel(scene)
         float epsilon = MathF.Max(EpsilonAt(I), EpsilonAt(light.P));
         if (Scene.IsOccluded(new Ray(I + epsilon * L, L, dist - 2 * epsilon))) return BLACK;
         float lightPdf = dist * dist / (Scene.lightCount * light.LIGHTAREA * cos_o);
+        // a light point closer than 1e-19 (its squared distance below float's range) has no finite estimate: none
+        if (!(lightPdf > 0)) return BLACK;
         float bsdfPdf = CosineWeightedPdf(cos_i);
         return material.diffuse * INVPI * light.lightColor * (cos_i / lightPdf * Weight(lightPdf, bsdfPdf));
     }
