@@ -89,6 +89,7 @@ public static class ObjLoader
         int triangles = 0;
         var unknown = new HashSet<string>(StringComparer.Ordinal);
         var polygon = new List<Corner>();
+        bool mixedForms = false;
         int lineNumber = 0;
         foreach (ReadOnlySpan<char> rawLine in text.AsSpan().EnumerateLines())
         {
@@ -122,12 +123,21 @@ public static class ObjLoader
                         break;
                     }
                     Vector3 n = ReadVector(ref tokens, file, lineNumber, "vertex normal");
-                    if (!(n.Length() > 0)) throw new SceneLoadException(file, lineNumber, "vertex normal has zero length");
-                    if (moved) n = Vector3.TransformNormal(Vector3.Normalize(n), normalMatrix);
-                    if (!(n.Length() > 0) || !float.IsFinite(n.LengthSquared())) throw new SceneLoadException(file, lineNumber, $"vertex normal is {n} once placed by to_world");
-                    normals.Add(Vector3.Normalize(n));
+                    // Made of unit length in double precision, so that a long one (1e30) is not an overflow.
+                    if (!TryNormalize(ref n)) throw new SceneLoadException(file, lineNumber, "vertex normal has zero length");
+                    if (moved)
+                    {
+                        n = Vector3.TransformNormal(n, normalMatrix);
+                        if (!TryNormalize(ref n)) throw new SceneLoadException(file, lineNumber, $"vertex normal is {n} once placed by to_world");
+                    }
+                    normals.Add(n);
                     break;
                 case "vt":
+                    // Not used (nothing is textured), but read, so that a broken one is an error as in Mitsuba: u, and v and
+                    // w where given (Mitsuba reads u and v).
+                    ReadFloat(ref tokens, file, lineNumber, "texture coordinate", "1 to 3 numbers");
+                    for (int k = 0; k < 2 && tokens.HasMore; k++) ReadFloat(ref tokens, file, lineNumber, "texture coordinate", "1 to 3 numbers");
+                    if (tokens.HasMore) throw new SceneLoadException(file, lineNumber, "texture coordinate has more than 3 numbers");
                     texCoords++;
                     break;
                 case "f":
@@ -146,6 +156,14 @@ public static class ObjLoader
                         warnings?.Add($"{file}:{lineNumber}: a face of {polygon.Count} corner{(polygon.Count == 1 ? "" : "s")} has no area; skipped");
                         break;
                     }
+                    if (!mixedForms && polygon.Exists(c => c.N >= 0 != polygon[0].N >= 0))
+                    {
+                        // Mitsuba's reader keeps a face's first normal for corners that give none (obj.cpp), an accident of its
+                        // code; here such a corner's normal is computed. Said once a file.
+                        mixedForms = true;
+                        warnings?.Add($"{file}:{lineNumber}: some of a face's corners give a normal and some do not; where one gives none it is computed here, while Mitsuba carries the face's previous one over");
+                    }
+                    int added = 0, flat = 0;
                     for (int i = 1; i + 1 < polygon.Count; i++)
                     {
                         if (triangles >= MaxElements) throw new SceneLoadException(file, lineNumber, $"more than {MaxElements} triangles");
@@ -153,12 +171,22 @@ public static class ObjLoader
                         Vector3 e1 = b - a, e2 = c - a;
                         // Rounding leaves a cross product near 1e-7 of |e|^2 for collinear corners; below 1e-6 the triangle has no area.
                         if (!(Vector3.Cross(e1, e2).Length() > 1e-6f * (e1.LengthSquared() + e2.LengthSquared())))
-                            throw new SceneLoadException(file, lineNumber, $"degenerate triangle (corners {a}, {b}, {c} have no area)");
+                        {
+                            // A triangle the file gives is an error; a piece of a polygon's fan (a corner on an edge, a corner
+                            // given twice) is skipped, as Mitsuba keeps it where no ray can meet it and its normals ignore it.
+                            if (polygon.Count == 3) throw new SceneLoadException(file, lineNumber, $"degenerate triangle (corners {a}, {b}, {c} have no area)");
+                            flat++;
+                            continue;
+                        }
                         corners.Add(polygon[0]);
                         corners.Add(polygon[i]);
                         corners.Add(polygon[i + 1]);
                         triangles++;
+                        added++;
                     }
+                    if (added == 0) throw new SceneLoadException(file, lineNumber, $"degenerate polygon (its {polygon.Count} corners have no area)");
+                    if (flat > 0)
+                        warnings?.Add($"{file}:{lineNumber}: {flat} of this polygon's {polygon.Count - 2} fan triangles have no area (a corner on an edge, or given twice); skipped");
                     break;
                 case "o" or "g" or "s" or "usemtl" or "mtllib" or "l" or "p":
                     break;
@@ -247,14 +275,23 @@ public static class ObjLoader
         return new Vector3(x, y, z);
     }
 
-    private static float ReadFloat(ref Tokens tokens, string file, int line, string what)
+    private static float ReadFloat(ref Tokens tokens, string file, int line, string what, string needs = "3 numbers")
     {
-        if (!tokens.HasMore) throw new SceneLoadException(file, line, $"{what} needs 3 numbers");
+        if (!tokens.HasMore) throw new SceneLoadException(file, line, $"{what} needs {needs}");
         ReadOnlySpan<char> token = tokens.Next();
         if (!float.TryParse(token, NumberStyles.Float, CultureInfo.InvariantCulture, out float value))
             throw new SceneLoadException(file, line, $"{what}: '{Shorten(token)}' is not a number");
         if (!float.IsFinite(value)) throw new SceneLoadException(file, line, $"{what}: '{Shorten(token)}' is not a finite number");
         return value;
+    }
+
+    /// <summary>Scales <paramref name="n"/> to unit length, in double precision; false where it has no direction (zero, or not finite).</summary>
+    private static bool TryNormalize(ref Vector3 n)
+    {
+        double length = Math.Sqrt((double)n.X * n.X + (double)n.Y * n.Y + (double)n.Z * n.Z);
+        if (!(length > 0) || !double.IsFinite(length)) return false;
+        n = new Vector3((float)(n.X / length), (float)(n.Y / length), (float)(n.Z / length));
+        return true;
     }
 
     /// <summary>One face corner <c>v</c>, <c>v/vt</c>, <c>v//vn</c> or <c>v/vt/vn</c>, as 0-based indices (-1: none).</summary>

@@ -238,6 +238,32 @@ public sealed class ObjLoaderTests
         Fails(Square + "vn 0 0 0\nf 1//1 2//1 3//1\n", 5, "zero length");
     }
 
+    /// <summary>
+    /// A polygon with a corner on an edge, or one given twice, is valid, and Mitsuba draws it: the fan's pieces with no area are
+    /// skipped (with a warning) where a triangle the file gives with no area is an error. Texture coordinates are read (1 to 3
+    /// numbers), so a broken one is an error, as in Mitsuba; a very long normal is made of unit length, not an overflow.
+    /// </summary>
+    [Fact]
+    public void Polygons_with_flat_fan_pieces_and_unusual_lines_load_as_Mitsuba_reads_them()
+    {
+        var warnings = new List<string>();
+        Mesh pentagon = Parse("v 0 0 0\nv 1 0 0\nv 2 0 0\nv 2 1 0\nv 0 1 0\nf 1 2 3 4 5\n", warnings: warnings);
+        Assert.Equal(2, pentagon.TriangleCount);
+        Assert.Contains(warnings, w => w.Contains("test.obj:6: 1 of this polygon's 3 fan triangles have no area"));
+        Assert.Equal(1, Parse(Square + "f 1 2 3 3\n").TriangleCount);
+        Fails("v 0 0 0\nv 1 0 0\nv 2 0 0\nv 3 0 0\nf 1 2 3 4\n", 5, "degenerate polygon (its 4 corners have no area)");
+        Assert.Equal(1, Parse(Square + "vt 0.5\nvt 0.5 0.5 0\nf 1/1 2/2 3/2\n").TriangleCount);
+        Fails(Square + "vt abc def\nf 1/1 2/1 3/1\n", 5, "texture coordinate: 'abc' is not a number");
+        Fails(Square + "vt\nf 1/1 2/1 3/1\n", 5, "texture coordinate needs 1 to 3 numbers");
+        Fails(Square + "vt 0 0 0 0\n", 5, "more than 3 numbers");
+        Mesh longNormal = Parse(Square + "vn 0 0 1e30\nf 1//1 2//1 3//1\n");
+        Assert.Equal(Vector3.UnitZ, longNormal.Normals![0]);
+        warnings.Clear();
+        Mesh mixed = Parse(Square + "vn 1 0 0\nf 1//1 2 3\nf 1//1 3 4\n", warnings: warnings);
+        Assert.Single(warnings, w => w.Contains("test.obj:6: some of a face's corners give a normal and some do not"));
+        Assert.Equal(Vector3.UnitZ, mixed.Normals![mixed.Indices[1]]);
+    }
+
     [Fact]
     public void Bad_lines_fail_with_the_line_number()
     {
