@@ -17,8 +17,8 @@ public static class ObjLoader
     /// <summary>The most vertices or triangles a file may hold, so a corrupt file cannot exhaust memory.</summary>
     public const int MaxElements = 1 << 24;
 
-    /// <summary>The longest OBJ file read (256 M characters, 512 MB as a string): about <see cref="MaxElements"/> short lines.</summary>
-    private const int MaxFileCharacters = 1 << 28;
+    /// <summary>The longest line read (a face of the most corners, 1024, takes a fraction of it), so a file of one endless line is an error.</summary>
+    private const int MaxLineCharacters = 1 << 20;
 
     /// <summary>Loads <paramref name="path"/>; any problem is a <see cref="SceneLoadException"/> naming the file and line.</summary>
     public static Mesh Load(string path, bool faceNormals, List<string>? warnings = null) => Load(path, faceNormals, Matrix4x4.Identity, warnings);
@@ -33,28 +33,29 @@ public static class ObjLoader
     /// </summary>
     public static Mesh Load(string path, bool faceNormals, Matrix4x4 toWorld, List<string>? warnings = null)
     {
-        string text;
+        StreamReader reader;
         try
         {
             // A device or a pipe named as the OBJ is an error, not a hang: nothing of length 0 is opened (a pipe's
-            // opening waits for a writer), and the rest is read in pieces up to a limit.
+            // opening waits for a writer). The file is read a line at a time, whatever its size.
             if (SceneFiles.LooksEmpty(path)) throw new SceneLoadException(path, 0, "the OBJ file is empty, or not a regular file (a device or a pipe?)");
-            using var reader = new StreamReader(path);
-            var whole = new System.Text.StringBuilder();
-            var piece = new char[1 << 16];
-            for (int n; (n = reader.Read(piece, 0, piece.Length)) > 0;)
-            {
-                if (whole.Length + (long)n > MaxFileCharacters)
-                    throw new SceneLoadException(path, 0, $"the OBJ file is larger than {MaxFileCharacters / (1 << 20)} MB of text");
-                whole.Append(piece, 0, n);
-            }
-            text = whole.ToString();
+            reader = new StreamReader(path);
         }
         catch (Exception e) when (e is IOException or UnauthorizedAccessException or ArgumentException or NotSupportedException)
         {
             throw new SceneLoadException(path, 0, $"cannot read the OBJ file: {e.Message}");
         }
-        return Parse(text, path, faceNormals, toWorld, warnings);
+        using (reader)
+        {
+            try
+            {
+                return Parse(reader, path, faceNormals, toWorld, warnings);
+            }
+            catch (Exception e) when (e is IOException or UnauthorizedAccessException)
+            {
+                throw new SceneLoadException(path, 0, $"cannot read the OBJ file: {e.Message}");
+            }
+        }
     }
 
     /// <summary>Parses OBJ text; <paramref name="file"/> names it in errors and is the mesh's name.</summary>
@@ -66,7 +67,10 @@ public static class ObjLoader
     /// Degenerate triangles are refused as the file gives them: one that only rounds to nothing once placed (a tiny
     /// triangle far from the origin) is loaded, as Mitsuba loads it, and no ray ever meets it.
     /// </summary>
-    public static Mesh Parse(string text, string file, bool faceNormals, Matrix4x4 toWorld, List<string>? warnings = null)
+    public static Mesh Parse(string text, string file, bool faceNormals, Matrix4x4 toWorld, List<string>? warnings = null) =>
+        Parse(new StringReader(text), file, faceNormals, toWorld, warnings);
+
+    private static Mesh Parse(TextReader reader, string file, bool faceNormals, Matrix4x4 toWorld, List<string>? warnings)
     {
         bool moved = !toWorld.IsIdentity;
         Matrix4x4 normalMatrix = Matrix4x4.Identity;
@@ -91,9 +95,11 @@ public static class ObjLoader
         var polygon = new List<Corner>();
         bool mixedForms = false;
         int lineNumber = 0;
-        foreach (ReadOnlySpan<char> rawLine in text.AsSpan().EnumerateLines())
+        var lines = new Lines(reader);
+        while (lines.Next(out ReadOnlySpan<char> rawLine))
         {
             lineNumber++;
+            if (rawLine.Length > MaxLineCharacters) throw new SceneLoadException(file, lineNumber, $"a line longer than {MaxLineCharacters:N0} characters");
             ReadOnlySpan<char> line = rawLine;
             int hash = line.IndexOf('#');
             if (hash >= 0) line = line[..hash];
@@ -337,6 +343,77 @@ public static class ObjLoader
         var s = new string(text.Length > 40 ? text[..40] : text);
         var clean = new string(s.Select(c => char.IsControl(c) ? '?' : c).ToArray());
         return text.Length > 40 ? clean + "..." : clean;
+    }
+
+    /// <summary>
+    /// The lines of a reader, ended by \n, \r or \r\n, read in blocks: a file of any size is read in a fixed buffer and one
+    /// line's worth of text. A line past <see cref="MaxLineCharacters"/> is handed over cut there (one character more), for its
+    /// caller to refuse.
+    /// </summary>
+    private sealed class Lines(TextReader reader)
+    {
+        private readonly char[] buffer = new char[1 << 16];
+        private char[] line = new char[256];
+        private int start, end, length;
+        /// <summary>The last line ended with \r: a \n right after it ends nothing more.</summary>
+        private bool afterCarriageReturn;
+
+        /// <summary>The next line, without its end; false at the end of the text.</summary>
+        public bool Next(out ReadOnlySpan<char> text)
+        {
+            length = 0;
+            bool any = false;
+            while (true)
+            {
+                if (start == end)
+                {
+                    start = 0;
+                    end = reader.Read(buffer, 0, buffer.Length);
+                    if (end == 0)
+                    {
+                        text = line.AsSpan(0, length);
+                        return any;
+                    }
+                }
+                if (afterCarriageReturn)
+                {
+                    afterCarriageReturn = false;
+                    if (buffer[start] == '\n')
+                    {
+                        start++;
+                        continue;
+                    }
+                }
+                any = true;
+                ReadOnlySpan<char> rest = buffer.AsSpan(start, end - start);
+                int stop = rest.IndexOfAny('\n', '\r');
+                Append(stop < 0 ? rest : rest[..stop]);
+                if (stop < 0)
+                {
+                    start = end;
+                    // too long: handed over as it is, for the caller to refuse, without reading on to its end
+                    if (length > MaxLineCharacters)
+                    {
+                        text = line.AsSpan(0, length);
+                        return true;
+                    }
+                    continue;
+                }
+                afterCarriageReturn = rest[stop] == '\r';
+                start += stop + 1;
+                text = line.AsSpan(0, length);
+                return true;
+            }
+        }
+
+        private void Append(ReadOnlySpan<char> piece)
+        {
+            // Past the longest line allowed only one more character is kept, enough for the caller to see it is too long.
+            piece = piece[..Math.Min(piece.Length, MaxLineCharacters + 1 - length)];
+            if (length + piece.Length > line.Length) Array.Resize(ref line, Math.Max(2 * line.Length, length + piece.Length));
+            piece.CopyTo(line.AsSpan(length));
+            length += piece.Length;
+        }
     }
 
     /// <summary>The white-space separated tokens of one line.</summary>

@@ -264,6 +264,38 @@ public sealed class ObjLoaderTests
         Assert.Equal(Vector3.UnitZ, mixed.Normals![mixed.Indices[1]]);
     }
 
+    /// <summary>
+    /// A file is read a line at a time in blocks of 65,536 characters, so a file of any size loads: a line and a \r\n that
+    /// straddle two blocks, \r alone and \n alone all end lines as they would in one string, with the same line numbers.
+    /// One endless line is refused at its line, not read to its end.
+    /// </summary>
+    [Fact]
+    public void Lines_of_every_ending_across_read_blocks_read_as_one_string_does()
+    {
+        string body = Square + "f 1 2 3\nf 1 3 4\nf 1 2 9\n";
+        foreach (int shift in new[] { 0, 1, 2 })
+        {
+            // A comment long enough that the \r\n after it falls at the block's end (shift 0: \r last in the block).
+            string padding = "#" + new string('x', (1 << 16) - 3 + shift);
+            string crlf = (padding + "\n" + body).Replace("\n", "\r\n");
+            string path = Path.Combine(Path.GetTempPath(), $"pathtracer-crlf-{Guid.NewGuid():N}.obj");
+            File.WriteAllText(path, crlf);
+            try
+            {
+                var e = Assert.Throws<SceneLoadException>(() => ObjLoader.Load(path, faceNormals: false));
+                Assert.Equal(8, e.Line);
+                File.WriteAllText(path, padding + "\r" + body.Replace("\n", "\r").Replace("f 1 2 9\r", ""));
+                Mesh mesh = ObjLoader.Load(path, faceNormals: true);
+                Assert.Equal(Parse(Square + "f 1 2 3\nf 1 3 4", faceNormals: true).Indices, mesh.Indices);
+            }
+            finally
+            {
+                File.Delete(path);
+            }
+        }
+        Fails("# " + new string('x', 1 << 20) + "\n" + Square + "f 1 2 3\n", 1, "a line longer than 1,048,576 characters");
+    }
+
     [Fact]
     public void Bad_lines_fail_with_the_line_number()
     {
