@@ -1,3 +1,4 @@
+using System.Buffers;
 using System.Globalization;
 using System.Numerics;
 
@@ -17,7 +18,10 @@ public static class ObjLoader
     /// <summary>The most vertices or triangles a file may hold, so a corrupt file cannot exhaust memory.</summary>
     public const int MaxElements = 1 << 24;
 
-    /// <summary>The longest line read (a face of the most corners, 1024, takes a fraction of it), so a file of one endless line is an error.</summary>
+    /// <summary>
+    /// The longest line kept (a face of the most corners, 1024, takes a fraction of it): the rest of a longer one is passed over,
+    /// so a file of one endless line takes no more memory; a statement cut so is an error, a comment or a skipped one is not.
+    /// </summary>
     private const int MaxLineCharacters = 1 << 20;
 
     /// <summary>Loads <paramref name="path"/>; any problem is a <see cref="SceneLoadException"/> naming the file and line.</summary>
@@ -96,10 +100,9 @@ public static class ObjLoader
         bool mixedForms = false;
         int lineNumber = 0;
         var lines = new Lines(reader);
-        while (lines.Next(out ReadOnlySpan<char> rawLine))
+        while (lines.Next(out ReadOnlySpan<char> rawLine, out bool cut))
         {
-            lineNumber++;
-            if (rawLine.Length > MaxLineCharacters) throw new SceneLoadException(file, lineNumber, $"a line longer than {MaxLineCharacters:N0} characters");
+            if (lineNumber < int.MaxValue) lineNumber++;
             ReadOnlySpan<char> line = rawLine;
             int hash = line.IndexOf('#');
             if (hash >= 0) line = line[..hash];
@@ -107,6 +110,8 @@ public static class ObjLoader
             if (line.IsEmpty) continue;
             var tokens = new Tokens(line);
             ReadOnlySpan<char> keyword = tokens.Next();
+            if (cut && hash < 0 && keyword is "v" or "vn" or "vt" or "f")
+                throw new SceneLoadException(file, lineNumber, $"a line longer than {MaxLineCharacters:N0} characters");
             switch (keyword)
             {
                 case "v":
@@ -162,7 +167,7 @@ public static class ObjLoader
                         warnings?.Add($"{file}:{lineNumber}: a face of {polygon.Count} corner{(polygon.Count == 1 ? "" : "s")} has no area; skipped");
                         break;
                     }
-                    if (!mixedForms && polygon.Exists(c => c.N >= 0 != polygon[0].N >= 0))
+                    if (!mixedForms && MixesNormals(polygon))
                     {
                         // Mitsuba's reader keeps a face's first normal for corners that give none (obj.cpp), an accident of its
                         // code; here such a corner's normal is computed. Said once a file.
@@ -172,7 +177,6 @@ public static class ObjLoader
                     int added = 0, flat = 0;
                     for (int i = 1; i + 1 < polygon.Count; i++)
                     {
-                        if (triangles >= MaxElements) throw new SceneLoadException(file, lineNumber, $"more than {MaxElements} triangles");
                         Vector3 a = positions[polygon[0].V], b = positions[polygon[i].V], c = positions[polygon[i + 1].V];
                         Vector3 e1 = b - a, e2 = c - a;
                         // Rounding leaves a cross product near 1e-7 of |e|^2 for collinear corners; below 1e-6 the triangle has no area.
@@ -184,6 +188,7 @@ public static class ObjLoader
                             flat++;
                             continue;
                         }
+                        if (triangles >= MaxElements) throw new SceneLoadException(file, lineNumber, $"more than {MaxElements} triangles");
                         corners.Add(polygon[0]);
                         corners.Add(polygon[i]);
                         corners.Add(polygon[i + 1]);
@@ -208,6 +213,14 @@ public static class ObjLoader
             throw new SceneLoadException(file, lastNormal.Line, $"normal index {lastNormal.Index + 1} is out of range (the file has {normals.Count})");
         if (triangles == 0) throw new SceneLoadException(file, 0, "the OBJ file has no faces");
         return Build(placed, normals, corners, faceNormals, Path.GetFileName(file));
+    }
+
+    /// <summary>True when some of a face's corners give a normal and some do not.</summary>
+    private static bool MixesNormals(List<Corner> polygon)
+    {
+        foreach (Corner corner in polygon)
+            if (corner.N >= 0 != polygon[0].N >= 0) return true;
+        return false;
     }
 
     /// <summary>A face's corner: 0-based indices of its position, texture coordinate and normal in the file (-1: none given).</summary>
@@ -346,22 +359,24 @@ public static class ObjLoader
     }
 
     /// <summary>
-    /// The lines of a reader, ended by \n, \r or \r\n, read in blocks: a file of any size is read in a fixed buffer and one
-    /// line's worth of text. A line past <see cref="MaxLineCharacters"/> is handed over cut there (one character more), for its
-    /// caller to refuse.
+    /// The lines of a reader, read in blocks: a file of any size is read in a fixed buffer and one line's worth of text. Lines
+    /// end where <c>MemoryExtensions.EnumerateLines</c> ends them (\n, \r, \r\n, form feed, NEL, LS, PS), as when a file was one string.
+    /// Of a line past <see cref="MaxLineCharacters"/> the first that many characters are kept, and the rest passed over.
     /// </summary>
     private sealed class Lines(TextReader reader)
     {
+        private static readonly SearchValues<char> Ends = SearchValues.Create("\n\r\f\u0085\u2028\u2029");
         private readonly char[] buffer = new char[1 << 16];
         private char[] line = new char[256];
         private int start, end, length;
         /// <summary>The last line ended with \r: a \n right after it ends nothing more.</summary>
         private bool afterCarriageReturn;
 
-        /// <summary>The next line, without its end; false at the end of the text.</summary>
-        public bool Next(out ReadOnlySpan<char> text)
+        /// <summary>The next line, without its end, and whether it was <paramref name="cut"/> short; false at the end of the text.</summary>
+        public bool Next(out ReadOnlySpan<char> text, out bool cut)
         {
             length = 0;
+            cut = false;
             bool any = false;
             while (true)
             {
@@ -386,17 +401,11 @@ public static class ObjLoader
                 }
                 any = true;
                 ReadOnlySpan<char> rest = buffer.AsSpan(start, end - start);
-                int stop = rest.IndexOfAny('\n', '\r');
-                Append(stop < 0 ? rest : rest[..stop]);
+                int stop = rest.IndexOfAny(Ends);
+                cut |= Append(stop < 0 ? rest : rest[..stop]);
                 if (stop < 0)
                 {
                     start = end;
-                    // too long: handed over as it is, for the caller to refuse, without reading on to its end
-                    if (length > MaxLineCharacters)
-                    {
-                        text = line.AsSpan(0, length);
-                        return true;
-                    }
                     continue;
                 }
                 afterCarriageReturn = rest[stop] == '\r';
@@ -406,13 +415,16 @@ public static class ObjLoader
             }
         }
 
-        private void Append(ReadOnlySpan<char> piece)
+        /// <summary>Adds a piece of the line, as much as fits under the longest kept; true when some did not fit.</summary>
+        private bool Append(ReadOnlySpan<char> piece)
         {
-            // Past the longest line allowed only one more character is kept, enough for the caller to see it is too long.
-            piece = piece[..Math.Min(piece.Length, MaxLineCharacters + 1 - length)];
+            int room = MaxLineCharacters - length;
+            bool overflow = piece.Length > room;
+            if (overflow) piece = piece[..room];
             if (length + piece.Length > line.Length) Array.Resize(ref line, Math.Max(2 * line.Length, length + piece.Length));
             piece.CopyTo(line.AsSpan(length));
             length += piece.Length;
+            return overflow;
         }
     }
 

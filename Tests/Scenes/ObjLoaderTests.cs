@@ -267,7 +267,7 @@ public sealed class ObjLoaderTests
     /// <summary>
     /// A file is read a line at a time in blocks of 65,536 characters, so a file of any size loads: a line and a \r\n that
     /// straddle two blocks, \r alone and \n alone all end lines as they would in one string, with the same line numbers.
-    /// One endless line is refused at its line, not read to its end.
+    /// Of an endless line only the first million characters are kept.
     /// </summary>
     [Fact]
     public void Lines_of_every_ending_across_read_blocks_read_as_one_string_does()
@@ -293,7 +293,12 @@ public sealed class ObjLoaderTests
                 File.Delete(path);
             }
         }
-        Fails("# " + new string('x', 1 << 20) + "\n" + Square + "f 1 2 3\n", 1, "a line longer than 1,048,576 characters");
+        // Form feed, NEL, LS and PS end lines too, as in a string's EnumerateLines.
+        foreach (char end in "\f\u0085\u2028\u2029")
+            Assert.Equal(2, Parse($"v 0 0 0{end}v 1 0 0\nv 0 1 0\nv 1 1 0{end}f 1 2 3{end}f 1 3 4\n").TriangleCount);
+        // Of a line over a million characters the rest is passed over: a comment so long loads, a statement so long is an error.
+        Assert.Equal(1, Parse("# " + new string('x', 1 << 21) + "\n" + Square + "f 1 2 3\n").TriangleCount);
+        Fails(Square + "f 1 2 3" + new string(' ', 1 << 20) + "4\n", 5, "a line longer than 1,048,576 characters");
     }
 
     [Fact]
