@@ -340,10 +340,8 @@ public static class MitsubaLoader
                         "box" => PixelFilter.Box,
                         // Mitsuba takes any filter half a pixel wide for the box, and its film then does without one
                         // (rfilter.cpp's is_box_filter; imageblock.cpp): a Gaussian's radius is 4 standard deviations.
-                        "gaussian" when 4 * rfilter.Float("stddev", 0.5f) == 0.5f => PixelFilter.Box,
-                        "gaussian" => PixelFilter.Gaussian(rfilter.Float("stddev", 0.5f), border),
-                        "tent" when rfilter.Float("radius", 1f) == 0.5f => PixelFilter.Box,
-                        "tent" => PixelFilter.Tent(rfilter.Float("radius", 1f), border),
+                        "gaussian" => rfilter.Float("stddev", 0.5f) is float stddev && 4 * stddev == 0.5f ? PixelFilter.Box : PixelFilter.Gaussian(stddev, border),
+                        "tent" => rfilter.Float("radius", 1f) is float radius && radius == 0.5f ? PixelFilter.Box : PixelFilter.Tent(radius, border),
                         "mitchell" or "catmullrom" or "lanczos" => NearestFilter(filter, rfilter.Type, border),
                         _ => throw UnsupportedType(context, rfilter, "box", "gaussian", "tent", "mitchell", "catmullrom", "lanczos"),
                     };

@@ -47,7 +47,7 @@ public static class ObjLoader
         }
         catch (Exception e) when (e is IOException or UnauthorizedAccessException or ArgumentException or NotSupportedException)
         {
-            throw new SceneLoadException(path, 0, $"cannot read the OBJ file: {e.Message}");
+            throw Unreadable(path, e);
         }
         using (reader)
         {
@@ -55,12 +55,15 @@ public static class ObjLoader
             {
                 return Parse(reader, path, faceNormals, toWorld, warnings);
             }
+            // while reading: only the reader's own failures (an ArgumentException here would be a bug, not the file's)
             catch (Exception e) when (e is IOException or UnauthorizedAccessException)
             {
-                throw new SceneLoadException(path, 0, $"cannot read the OBJ file: {e.Message}");
+                throw Unreadable(path, e);
             }
         }
     }
+
+    private static SceneLoadException Unreadable(string path, Exception e) => new(path, 0, $"cannot read the OBJ file: {e.Message}");
 
     /// <summary>Parses OBJ text; <paramref name="file"/> names it in errors and is the mesh's name.</summary>
     public static Mesh Parse(string text, string file, bool faceNormals, List<string>? warnings = null) =>
@@ -97,7 +100,7 @@ public static class ObjLoader
         int triangles = 0;
         var unknown = new HashSet<string>(StringComparer.Ordinal);
         var polygon = new List<Corner>();
-        bool mixedForms = false;
+        bool warnedMixedNormals = false;
         int lineNumber = 0;
         var lines = new Lines(reader);
         while (lines.Next(out ReadOnlySpan<char> rawLine, out bool cut))
@@ -167,11 +170,11 @@ public static class ObjLoader
                         warnings?.Add($"{file}:{lineNumber}: a face of {polygon.Count} corner{(polygon.Count == 1 ? "" : "s")} has no area; skipped");
                         break;
                     }
-                    if (!mixedForms && MixesNormals(polygon))
+                    if (!warnedMixedNormals && MixesNormals(polygon))
                     {
                         // Mitsuba's reader keeps a face's first normal for corners that give none (obj.cpp), an accident of its
                         // code; here such a corner's normal is computed. Said once a file.
-                        mixedForms = true;
+                        warnedMixedNormals = true;
                         warnings?.Add($"{file}:{lineNumber}: some of a face's corners give a normal and some do not; where one gives none it is computed here, while Mitsuba carries the face's previous one over");
                     }
                     int added = 0, flat = 0;
