@@ -587,6 +587,10 @@ public static class MitsubaLoader
             Material material;
             if (emitters.Count == 1)
             {
+                // Mitsuba attaches an emitter to one shape and refuses a second ("An endpoint can be only be attached to a single shape").
+                if (emitterShapes.TryGetValue(emitters[0].Target, out XElement? first))
+                    throw context.Error(emitters[0].At, $"this area emitter is already the emitter of the shape on {context.Where(first, emitters[0].At)}; an emitter belongs to one shape (as in Mitsuba): give each shape its own");
+                emitterShapes[emitters[0].Target] = element;
                 material = AreaLight(emitters[0].Target, plugin.DisplayName);
                 // A light with a bsdf reflects as that bsdf does, as in Mitsuba (without one it reflects nothing).
                 if (bsdf is not null) material = bsdf.With(emittance: material.emittance, name: material.Name);
@@ -607,8 +611,11 @@ public static class MitsubaLoader
             }
         }
 
-        /// <summary>The area emitters read so far: one defined outside the shapes is read once, however many shapes ref it.</summary>
+        /// <summary>The area emitters read so far: one defined outside the shapes is read there, and again by no shape that refs it.</summary>
         private readonly Dictionary<XElement, Material> areaLights = new();
+
+        /// <summary>Each area emitter's shape, the one it is attached to.</summary>
+        private readonly Dictionary<XElement, XElement> emitterShapes = new();
 
         private Material AreaLight(XElement element, string shapeName)
         {

@@ -741,16 +741,23 @@ public sealed class MitsubaLoaderTests : IDisposable
         Material lit = Only(Load("""<shape type="sphere"><bsdf type="diffuse"/><emitter type="area"><rgb name="radiance" value="1"/></emitter></shape>""")).Material;
         Assert.Equal((Vector3.One, new Vector3(0.5f), false), (lit.emittance, lit.albedo, lit.twoSided));
         Assert.False(Only(Load("""<shape type="sphere"><emitter type="area"/></shape>""")).Material.reflects);
-        // An area emitter defined outside the shapes, with an id, lights each shape that refs it, as in Mitsuba; one without
-        // an id is attached to nothing and emits nothing (a warning).
+        // An area emitter defined outside the shapes, with an id, lights the shape that refs it, as in Mitsuba; a second
+        // shape that refs it is an error, as Mitsuba attaches an emitter to one shape; one without an id is attached to
+        // nothing and emits nothing (a warning).
         Scene shared = Load("""
             <emitter type="area" id="lamp"><rgb name="radiance" value="3"/></emitter>
             <shape type="rectangle"><ref id="lamp"/></shape>
-            <shape type="sphere"><bsdf type="diffuse"/><ref id="lamp"/></shape>
+            <emitter type="area" id="lamp2"><rgb name="radiance" value="2"/></emitter>
+            <shape type="sphere"><bsdf type="diffuse"/><ref id="lamp2"/></shape>
             """);
-        Assert.Equal((new Vector3(3), new Vector3(3)), (shared.Objects[0].Material.emittance, shared.Objects[1].Material.emittance));
+        Assert.Equal((new Vector3(3), new Vector3(2)), (shared.Objects[0].Material.emittance, shared.Objects[1].Material.emittance));
         Assert.Equal(new Vector3(0.5f), shared.Objects[1].Material.albedo);
         Assert.DoesNotContain(shared.Warnings, w => w.Contains("emitter"));
+        Fails("""
+            <emitter type="area" id="lamp"><rgb name="radiance" value="3"/></emitter>
+            <shape type="rectangle"><ref id="lamp"/></shape>
+            <shape type="sphere"><bsdf type="diffuse"/><ref id="lamp"/></shape>
+            """, 4, "this area emitter is already the emitter of the shape on line 3; an emitter belongs to one shape");
         Fails("""<emitter type="area" id="unused"><rgb name="radiance" value="-3"/></emitter>""", 2, "must be finite and not negative");
         Scene loose = Load("""<emitter type="area"><rgb name="radiance" value="1"/></emitter>""");
         Assert.Contains(loose.Warnings, w => w.Contains(":2: warning: an area emitter outside any shape"));
