@@ -109,12 +109,39 @@ public sealed class MitsubaReferenceTests(ITestOutputHelper output)
         Assert.True(Math.Abs(offBy5Percent) > 4, $"256 spp cannot tell 0.5 from 0.525: z {offBy5Percent:F2}");
     }
 
-    private void Check(string what, Accumulator render, Image reference)
+    /// <summary>Samples per pixel of the check scenes' references (Scenes/Data/mitsuba/checks/README.md).</summary>
+    private const int CheckReferenceSamplesPerPixel = 32768;
+
+    /// <summary>
+    /// The check scenes: parts of the format the shared scenes leave out (a vertical field of view, one from a focal
+    /// length, the default Gaussian filter and the tent, transforms in document order, a matrix, disks, quads with file
+    /// normals and negative indices, computed smooth normals, a two-sided bsdf with another back, a referenced emitter,
+    /// flip_normals, a spectrum, named media, a shape without a bsdf, max_depth, hide_emitters, a lookat without up),
+    /// against Mitsuba's own renders of them (see the folder's README). Each loads without a warning, and its kernel
+    /// is the file's integrator's.
+    /// </summary>
+    [Theory]
+    [InlineData("check-direct.xml", "method2", 256)]
+    [InlineData("check-direct.xml", "method1", 512)]
+    [InlineData("check-path.xml", "pathtracer", 512)]
+    [InlineData("check-path.xml", "pathtracer.nee", 128)]
+    [InlineData("check-hidden.xml", "pathtracer", 256)]
+    [InlineData("check-hidden.xml", "pathtracer.nee", 128)]
+    public void Check_scene_matches_Mitsuba(string file, string kernel, int spp)
     {
-        ComparisonResult result = ImageComparison.Compare(render, reference);
+        Scene scene = SceneFiles.Load(Path.Combine("checks", file));
+        Assert.Empty(scene.Warnings);
+        Assert.Equal(file == "check-direct.xml" ? "method2" : "pathtracer", scene.DefaultKernel);
+        Image reference = SceneFiles.Reference(Path.Combine("checks", Path.ChangeExtension(file, ".pfm")));
+        Check($"{file} {kernel} {spp} spp", SceneFiles.Render(scene, kernel, spp), reference, CheckReferenceSamplesPerPixel);
+    }
+
+    private void Check(string what, Accumulator render, Image reference, int referenceSamplesPerPixel = 8192)
+    {
+        ComparisonResult result = ImageComparison.Compare(render, reference, referenceSamplesPerPixel: referenceSamplesPerPixel);
         output.WriteLine($"{what}: {result}");
         Assert.True(result.Agrees, $"{what}: {result}");
-        ComparisonResult brighter = ImageComparison.Compare(render, Scaled(reference, 1.05f));
+        ComparisonResult brighter = ImageComparison.Compare(render, Scaled(reference, 1.05f), referenceSamplesPerPixel: referenceSamplesPerPixel);
         output.WriteLine($"{what} vs reference x 1.05: {brighter}");
         Assert.False(brighter.Agrees, $"{what}: too few samples to catch a 5% error: {brighter}");
     }
