@@ -118,20 +118,20 @@ public sealed class MitsubaReferenceTests(ITestOutputHelper output)
     /// normals and negative indices, computed smooth normals, a two-sided bsdf with another back, a referenced emitter,
     /// flip_normals, a spectrum, named media, a shape without a bsdf, max_depth, hide_emitters, a lookat without up),
     /// against Mitsuba's own renders of them (see the folder's README). Each loads without a warning, and its kernel
-    /// is the file's integrator's.
+    /// is the file's integrator's (<paramref name="integratorKernel"/>).
     /// </summary>
     [Theory]
-    [InlineData("check-direct.xml", "method2", 256)]
-    [InlineData("check-direct.xml", "method1", 512)]
-    [InlineData("check-path.xml", "pathtracer", 512)]
-    [InlineData("check-path.xml", "pathtracer.nee", 128)]
-    [InlineData("check-hidden.xml", "pathtracer", 256)]
-    [InlineData("check-hidden.xml", "pathtracer.nee", 128)]
-    public void Check_scene_matches_Mitsuba(string file, string kernel, int spp)
+    [InlineData("check-direct.xml", "method2", "method2", 256)]
+    [InlineData("check-direct.xml", "method2", "method1", 512)]
+    [InlineData("check-path.xml", "pathtracer", "pathtracer", 512)]
+    [InlineData("check-path.xml", "pathtracer", "pathtracer.nee", 128)]
+    [InlineData("check-hidden.xml", "pathtracer", "pathtracer", 256)]
+    [InlineData("check-hidden.xml", "pathtracer", "pathtracer.nee", 128)]
+    public void Check_scene_matches_Mitsuba(string file, string integratorKernel, string kernel, int spp)
     {
         Scene scene = SceneFiles.Load(Path.Combine("checks", file));
         Assert.Empty(scene.Warnings);
-        Assert.Equal(file == "check-direct.xml" ? "method2" : "pathtracer", scene.DefaultKernel);
+        Assert.Equal(integratorKernel, scene.DefaultKernel);
         Image reference = SceneFiles.Reference(Path.Combine("checks", Path.ChangeExtension(file, ".pfm")));
         Check($"{file} {kernel} {spp} spp", SceneFiles.Render(scene, kernel, spp), reference, CheckReferenceSamplesPerPixel);
     }
