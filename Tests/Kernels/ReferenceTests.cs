@@ -17,6 +17,14 @@ public class ReferenceTests(ITestOutputHelper output)
 {
     private const int Size = 200;
 
+    /// <summary>The C# Cornell box with Mitsuba's max_depth: 2 is direct light only.</summary>
+    private static Scene CornellLimitedTo(int maxDepth)
+    {
+        Scene scene = Cornell.Create();
+        scene.MaxDepth = maxDepth;
+        return scene;
+    }
+
     private ComparisonResult RenderAndCompare(IKernel kernel, string reference, int spp)
     {
         Accumulator image = FrameRenderer.Render(kernel, kernel.Scene.Camera, Size, Size, spp, seed: 1);
@@ -64,9 +72,7 @@ public class ReferenceTests(ITestOutputHelper output)
     [Fact]
     public void NextEventPathTracer_limited_to_max_depth_2_matches_Mitsubas_direct_illumination()
     {
-        Scene limited = Cornell.Create();
-        limited.MaxDepth = 2;
-        var result = RenderAndCompare(new NextEventPathTracer(limited), "cbox-boxes.direct.pfm", 128);
+        var result = RenderAndCompare(new NextEventPathTracer(CornellLimitedTo(2)), "cbox-boxes.direct.pfm", 128);
         Assert.True(result.Agrees, result.ToString());
     }
 
@@ -77,9 +83,7 @@ public class ReferenceTests(ITestOutputHelper output)
     [Fact]
     public void PathTracer_limited_to_max_depth_2_matches_Mitsubas_direct_illumination()
     {
-        Scene limited = Cornell.Create();
-        limited.MaxDepth = 2;
-        var result = RenderAndCompare(new PathTracer(limited), "cbox-boxes.direct.pfm", 512);
+        var result = RenderAndCompare(new PathTracer(CornellLimitedTo(2)), "cbox-boxes.direct.pfm", 512);
         Assert.True(result.Agrees, result.ToString());
         var unlimited = RenderAndCompare(new IterativePathTracer(Cornell.Create()), "cbox-boxes.direct.pfm", 32);
         Assert.False(unlimited.Agrees, unlimited.ToString());
@@ -88,8 +92,7 @@ public class ReferenceTests(ITestOutputHelper output)
     [Fact]
     public void IterativePathTracer_limited_to_max_depth_3_matches_the_recursive_one()
     {
-        Scene a = Cornell.Create(), b = Cornell.Create();
-        a.MaxDepth = b.MaxDepth = 3;
+        Scene a = CornellLimitedTo(3), b = CornellLimitedTo(3);
         Accumulator recursive = FrameRenderer.Render(new PathTracer(a), a.Camera, 64, 64, 16, seed: 4);
         Accumulator iterative = FrameRenderer.Render(new IterativePathTracer(b), b.Camera, 64, 64, 16, seed: 4);
         // The two spend random numbers in the same order, so the same seed follows the same paths; only the
