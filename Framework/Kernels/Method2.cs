@@ -31,7 +31,7 @@ public class Method2(Scene scene) : DirectLightKernel(scene)
         Vector3 L = light.P - I;
         float dist = L.Length();
         L /= dist;
-        float cos_o = Vector3.Dot(-L, light.lightNormal);
+        float cos_o = light.Cosine(-L); // the slide's Dot(-L, lightNormal), and right on a smooth mesh too (see LightPoint.Cosine)
         float cos_i = Vector3.Dot(L, ray.N);
         if ((cos_o <= 0) || (cos_i <= 0)) return BLACK;
         // light is not behind surface point, trace shadow ray (IsOccluded: Intersect that stops at the first hit)

@@ -83,12 +83,11 @@ public class NextEventPathTracer(Scene scene) : Kernel(scene)
         Vector3 L = light.P - I;
         float dist = L.Length();
         L /= dist;
-        // The light emits towards I where its shading normal faces I, as a ray from I would find it (Scene.Intersect);
-        // the density of the point, per solid angle, is by the surface's own cosine, which on a smooth mesh can face away.
-        float cos_o = MathF.Abs(Vector3.Dot(L, light.lightNormal));
+        // 0 where the light does not emit towards I (on a smooth mesh, by its interpolated normal, see LightPoint.Cosine)
+        float cos_o = light.Cosine(-L);
         float cos_i = Vector3.Dot(L, ray.N);
         // written so that a NaN (a light point at I) is refused too
-        if (!(Vector3.Dot(-L, light.shadingNormal) > 0) || !(cos_i > 0) || !(cos_o > 0)) return BLACK;
+        if (!(cos_i > 0) || !(cos_o > 0)) return BLACK;
         float epsilon = MathF.Max(EpsilonAt(I), EpsilonAt(light.P));
         if (Scene.IsOccluded(new Ray(I + epsilon * L, L, dist - 2 * epsilon))) return BLACK;
         float lightPdf = dist * dist / (Scene.lightCount * light.LIGHTAREA * cos_o);

@@ -12,9 +12,8 @@ public readonly struct LightPoint
     public readonly Vector3 P;
     /// <summary>
     /// The light's unit normal at <see cref="P"/>: the surface's own (a smooth mesh's triangle's, not the normal interpolated
-    /// from its corners, <see cref="shadingNormal"/>, which decides the side that emits), on the side its front faces. Method 2 tests and weighs by it, as slide 22 does; on a
-    /// smooth mesh that is off where the two disagree, for directions within the normals' lean of the light's plane, where the
-    /// light's cosine is small: under 0.2% of Method 2's estimate on the 642-vertex icosphere.
+    /// from its corners, <see cref="shadingNormal"/>, which decides the side that emits), on the side its front faces.
+    /// Slide 22's <c>cos_o</c> is its cosine with the direction to the lit point; <see cref="Cosine"/> is that cosine on any light.
     /// </summary>
     public readonly Vector3 lightNormal;
     /// <summary>
@@ -38,4 +37,16 @@ public readonly struct LightPoint
         this.lightColor = lightColor;
         this.objIdx = objIdx;
     }
+
+    /// <summary>
+    /// Slide 22's <c>cos_o</c>, the cosine at the light, for the direction <paramref name="toward"/> (unit) from the light to the
+    /// point it lights: <c>Dot(toward, lightNormal)</c>, and 0 where the light does not emit that way. A flat light emits on its
+    /// front, where that dot is positive, so this is the slide's dot product. On a smooth mesh the side that emits is the
+    /// interpolated normal's (<see cref="shadingNormal"/>), as for a ray that meets the light, while the area's solid angle
+    /// still goes by the triangle's own cosine, which there can face the other way: so the cosine's size, |Dot(toward,
+    /// lightNormal)|, on the side the shading normal faces. Method 2 then converges to what a ray sent from the point finds
+    /// (Method 1): by the slide's dot product alone, it differed by 0.2% on a coarse smooth light.
+    /// </summary>
+    /// <returns>The cosine, in (0, 1], or 0 (also for a NaN direction).</returns>
+    public float Cosine(Vector3 toward) => Vector3.Dot(toward, shadingNormal) > 0 ? MathF.Abs(Vector3.Dot(toward, lightNormal)) : 0;
 }

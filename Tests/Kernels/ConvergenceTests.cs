@@ -50,19 +50,25 @@ public class ConvergenceTests(ITestOutputHelper output)
     private static double Square(double x) => x * x;
 
     /// <summary>
-    /// Slide 22's weighting by <c>lightCount</c>: with two lights of different sizes and colours, Method 2
-    /// (one light picked at random, times lightCount) converges to what Method 1 finds by searching the
-    /// hemisphere. The scene: a floor under a large dim light and a small bright one; pixel blocks of both
-    /// renders are compared with their combined standard errors, |z| &lt; 5 for each of 64 blocks.
+    /// Method 2 (a point picked on the lights' area) converges to what Method 1 finds by searching the hemisphere. Pixel
+    /// blocks of both renders are compared with their combined standard errors, |z| &lt; 5 for each of 64 blocks (with a
+    /// correct kernel the largest of 64 |z| passes 5 with probability under 1e-4). The scenes: <c>two lights</c>, a floor
+    /// under a large dim light and a small bright one, checks slide 22's weighting by <c>lightCount</c> (one light picked
+    /// at random, times lightCount); <c>smooth</c> (<see cref="NextEventTests"/>' scene) a light of two triangles whose
+    /// corner normals lean 45 degrees, over a floor and beside a wall: there the side that emits is the interpolated
+    /// normal's, as for Method 1's rays that meet it, and the solid angle still goes by the triangle's own cosine
+    /// (<see cref="LightPoint.Cosine"/>).
     /// </summary>
-    [Fact]
-    public void Method2_converges_to_the_same_radiance_as_Method1_with_several_lights()
+    [Theory]
+    [InlineData("two lights")]
+    [InlineData("smooth")]
+    public void Method2_converges_to_the_same_radiance_as_Method1(string lights)
     {
-        Scene scene = TwoLights();
+        Scene scene = lights == "two lights" ? TwoLights() : NextEventTests.Lit(lights);
         (double worst, Accumulator b) = CompareWithMethod1(new Method2(scene));
-        output.WriteLine($"largest block |z| between Method 1 and Method 2 with two lights: {worst:F2}");
+        output.WriteLine($"largest block |z| between Method 1 and Method 2 ({lights}): {worst:F2}");
         Assert.True(worst < 5, $"a block differs by {worst:F1} standard errors");
-        Assert.True(b.MeanRadiance() > 0.05, "the floor is lit");
+        Assert.True(b.MeanRadiance() > 0.05, "the scene is lit");
     }
 
     [Fact]

@@ -123,7 +123,7 @@ public class NextEventTests(ITestOutputHelper output)
         Assert.True(ratio > 50, $"the path tracer's squared error is only {ratio:F1} times next event estimation's");
     }
 
-    private static Scene Lit(string lights)
+    internal static Scene Lit(string lights)
     {
         var scene = new Scene(lights + " lights")
         {
