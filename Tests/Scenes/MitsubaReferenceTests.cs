@@ -109,31 +109,31 @@ public sealed class MitsubaReferenceTests(ITestOutputHelper output)
         Assert.True(Math.Abs(offBy5Percent) > 4, $"256 spp cannot tell 0.5 from 0.525: z {offBy5Percent:F2}");
     }
 
-    /// <summary>Samples per pixel of the check scenes' references (Scenes/Data/mitsuba/checks/README.md).</summary>
-    private const int CheckReferenceSamplesPerPixel = 32768;
-
     /// <summary>
     /// The check scenes: parts of the format the shared scenes leave out (a vertical field of view, one from a focal
     /// length, the default Gaussian filter and the tent, transforms in document order, a matrix, disks, quads with file
     /// normals and negative indices, computed smooth normals, a two-sided bsdf with another back, a referenced emitter,
-    /// flip_normals, a spectrum, named media, a shape without a bsdf, max_depth, hide_emitters, a lookat without up),
-    /// against Mitsuba's own renders of them (see the folder's README). Each loads without a warning, and its kernel
-    /// is the file's integrator's (<paramref name="integratorKernel"/>).
+    /// flip_normals, a spectrum, named media, a shape without a bsdf, max_depth, hide_emitters, a lookat without up, lights
+    /// that are smooth OBJ meshes), against Mitsuba's own renders of them (see the folder's README), of
+    /// <paramref name="referenceSpp"/> samples per pixel. Each loads without a warning, and its kernel is the file's
+    /// integrator's (<paramref name="integratorKernel"/>).
     /// </summary>
     [Theory]
-    [InlineData("check-direct.xml", "method2", "method2", 256)]
-    [InlineData("check-direct.xml", "method2", "method1", 512)]
-    [InlineData("check-path.xml", "pathtracer", "pathtracer", 512)]
-    [InlineData("check-path.xml", "pathtracer", "pathtracer.nee", 128)]
-    [InlineData("check-hidden.xml", "pathtracer", "pathtracer", 256)]
-    [InlineData("check-hidden.xml", "pathtracer", "pathtracer.nee", 128)]
-    public void Check_scene_matches_Mitsuba(string file, string integratorKernel, string kernel, int spp)
+    [InlineData("check-direct.xml", "method2", "method2", 256, 32768)]
+    [InlineData("check-direct.xml", "method2", "method1", 512, 32768)]
+    [InlineData("check-path.xml", "pathtracer", "pathtracer", 512, 32768)]
+    [InlineData("check-path.xml", "pathtracer", "pathtracer.nee", 128, 32768)]
+    [InlineData("check-hidden.xml", "pathtracer", "pathtracer", 256, 32768)]
+    [InlineData("check-hidden.xml", "pathtracer", "pathtracer.nee", 128, 32768)]
+    [InlineData("check-lights.xml", "method2", "method2", 256, 65536)]
+    [InlineData("check-lights.xml", "method2", "method1", 512, 65536)]
+    public void Check_scene_matches_Mitsuba(string file, string integratorKernel, string kernel, int spp, int referenceSpp)
     {
         Scene scene = SceneFiles.Load(Path.Combine("checks", file));
         Assert.Empty(scene.Warnings);
         Assert.Equal(integratorKernel, scene.DefaultKernel);
         Image reference = SceneFiles.Reference(Path.Combine("checks", Path.ChangeExtension(file, ".pfm")));
-        Check($"{file} {kernel} {spp} spp", SceneFiles.Render(scene, kernel, spp), reference, CheckReferenceSamplesPerPixel);
+        Check($"{file} {kernel} {spp} spp", SceneFiles.Render(scene, kernel, spp), reference, referenceSpp);
     }
 
     private void Check(string what, Accumulator render, Image reference, int referenceSamplesPerPixel = 8192)
