@@ -47,6 +47,6 @@ public readonly struct LightPoint
     /// lightNormal)|, on the side the shading normal faces. Method 2 then converges to what a ray sent from the point finds
     /// (Method 1): by the slide's dot product alone, it differed by 0.2% on a coarse smooth light.
     /// </summary>
-    /// <returns>The cosine, in (0, 1], or 0 (also for a NaN direction).</returns>
+    /// <returns>The cosine, in (0, 1] up to rounding, or 0 (also for a NaN direction: a light point at the lit point).</returns>
     public float Cosine(Vector3 toward) => Vector3.Dot(toward, shadingNormal) > 0 ? MathF.Abs(Vector3.Dot(toward, lightNormal)) : 0;
 }

@@ -85,7 +85,7 @@ public class NextEventTests(ITestOutputHelper output)
             Vector3 L = light.P - x;
             float dist = L.Length();
             L /= dist;
-            if (Vector3.Dot(-L, light.lightNormal) <= 0) continue;
+            if (light.Cosine(-L) <= 0) continue;
             var ray = new Ray(x, L, dist * 1.001f);
             scene.Intersect(ref ray);
             if (ray.objIdx != light.objIdx || ray.t < dist * 0.999f) continue; // something is in the way
