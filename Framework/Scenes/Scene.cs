@@ -24,8 +24,15 @@ public sealed class Scene
     private Vector3[] cornerNormals = [];
     private (Vector3 N, float d, int objIdx, int material)[] planes = [];
     private Material[] materials = [];
-    private int[] lights = [];
+    // The lights: each object whose material emits is one light, however many primitives it has (a mesh, a box, a
+    // disk), as in Mitsuba. Light i's primitives are lightPrimitives[lightStart[i] .. lightStart[i + 1]), with their areas
+    // added up along the way in lightRunningArea (a light of one primitive never reads it).
+    private int[] lightStart = [0];
+    private int[] lightPrimitives = [];
+    private double[] lightRunningArea = [];
     private float[] lightAreas = [];
+    /// <summary>Per object, the whole area of the light it is (0 for an object that does not emit): for <see cref="LightPdf"/>.</summary>
+    private float[] objectLightArea = [];
 
     public Scene(string name) => Name = name;
 
@@ -63,8 +70,11 @@ public sealed class Scene
         return objects.Count - 1;
     }
 
-    /// <summary>How many area lights the scene has (slide 22's <c>lightCount</c>).</summary>
-    public int lightCount => lights.Length;
+    /// <summary>
+    /// How many area lights the scene has (slide 22's <c>lightCount</c>): the objects whose material emits. A mesh, a box
+    /// or a disk is one light, as one shape is one emitter in Mitsuba.
+    /// </summary>
+    public int lightCount => lightAreas.Length;
 
     /// <summary>
     /// Mitsuba's <c>hide_emitters</c>: the camera sees neither the lights nor the environment. Its rays pass through
@@ -125,14 +135,10 @@ public sealed class Scene
             for (int i = 0; i < infos.Length; i++) infos[i] = sink.Infos[bvh.Order[i]] with { Kind = bvh.Primitives[i].Kind };
             cornerNormals = sink.CornerNormals.ToArray();
             planes = sink.Planes.ToArray();
-            var lightList = new List<int>();
-            for (int i = 0; i < infos.Length; i++)
-                if (materials[infos[i].Material].isLight) lightList.Add(i);
             foreach (var plane in planes)
                 if (materials[plane.material].isLight)
                     throw new InvalidOperationException($"scene '{Name}': an infinite plane cannot be a light (it has no finite area to sample)");
-            lights = lightList.ToArray();
-            lightAreas = lights.Select(i => bvh.Primitives[i].Area).ToArray();
+            GatherLights();
             prepared = true;
         }
         return this;
@@ -246,15 +252,53 @@ public sealed class Scene
     }
 
     /// <summary>
+    /// The lights (<see cref="lightCount"/>) and their areas, from the primitives in BVH order: each light's primitives in
+    /// that order, their areas added up in double precision (a light of a million triangles loses nothing to rounding).
+    /// </summary>
+    private void GatherLights()
+    {
+        var byObject = new List<int>?[objects.Count];
+        for (int i = 0; i < infos.Length; i++)
+            if (materials[infos[i].Material].isLight) (byObject[infos[i].ObjIdx] ??= []).Add(i);
+        var start = new List<int> { 0 };
+        var primitives = new List<int>();
+        var running = new List<double>();
+        var areas = new List<float>();
+        objectLightArea = new float[objects.Count];
+        for (int o = 0; o < objects.Count; o++)
+        {
+            if (byObject[o] is not { } own) continue;
+            double area = 0;
+            foreach (int prim in own)
+            {
+                area += bvh.Primitives[prim].Area;
+                primitives.Add(prim);
+                running.Add(area);
+            }
+            start.Add(primitives.Count);
+            areas.Add((float)area);
+            objectLightArea[o] = (float)area;
+        }
+        lightStart = start.ToArray();
+        lightPrimitives = primitives.ToArray();
+        lightRunningArea = running.ToArray();
+        lightAreas = areas.ToArray();
+    }
+
+    /// <summary>
     /// Picks one of the <see cref="lightCount"/> lights uniformly at random and a point uniformly on
     /// its area (slide 22's <c>Scene.RandomPointOnLight()</c>). The pick has probability 1 / lightCount,
     /// which is why slide 22 multiplies by <c>lightCount</c>; the point has density 1 / LIGHTAREA.
+    /// On a light of several primitives (a mesh, a box) the point falls on a primitive with the probability
+    /// of its share of the area, then uniformly on it, so that it is uniform over the whole light; a light of
+    /// one primitive (a rectangle, a sphere) takes no random number for that.
     /// Call only when <see cref="lightCount"/> is not zero.
     /// </summary>
     public LightPoint RandomPointOnLight(ref Rng rng)
     {
-        int pick = rng.NextInt(lights.Length);
-        int prim = lights[pick];
+        int pick = rng.NextInt(lightAreas.Length);
+        int first = lightStart[pick], count = lightStart[pick + 1] - first;
+        int prim = lightPrimitives[count == 1 ? first : first + ByArea(first, count, rng.RandomFloat())];
         ref Primitive p = ref bvh.Primitives[prim];
         ref PrimitiveInfo info = ref infos[prim];
         float r1 = rng.RandomFloat(), r2 = rng.RandomFloat();
@@ -284,8 +328,26 @@ public sealed class Scene
     }
 
     /// <summary>
+    /// Of the <paramref name="count"/> primitives of a light from <paramref name="first"/> on, the one where
+    /// <paramref name="u"/> (in [0, 1)) of the light's area falls: the first whose running area exceeds it, so that
+    /// a primitive of no area is never picked. 0 for a light of no area at all (its points then weigh nothing).
+    /// </summary>
+    private int ByArea(int first, int count, float u)
+    {
+        double target = u * lightRunningArea[first + count - 1];
+        int lo = 0, hi = count - 1;
+        while (lo < hi)
+        {
+            int mid = (lo + hi) >>> 1;
+            if (lightRunningArea[first + mid] > target) hi = mid;
+            else lo = mid + 1;
+        }
+        return lo;
+    }
+
+    /// <summary>
     /// The density per unit solid angle, seen from <c>ray.O</c>, with which light sampling (<see cref="RandomPointOnLight"/>)
-    /// picks the point <paramref name="ray"/> hit: 1 / lightCount for the light, 1 / LIGHTAREA for the point on it, and
+    /// picks the point <paramref name="ray"/> hit: 1 / lightCount for the light, 1 / LIGHTAREA (the whole light's) for the point on it, and
     /// dist^2 / cos_o from area to solid angle (slide 43's solid angle, turned round). 0 where the ray hit no light.
     /// A path tracer with multiple importance sampling weighs a path that found a light by itself against light sampling by it.
     /// </summary>
@@ -293,7 +355,7 @@ public sealed class Scene
     {
         if (!ray.Hit || ray.primIdx < 0 || !materials[infos[ray.primIdx].Material].isLight) return 0;
         float cos_o = MathF.Abs(Vector3.Dot(GeometricNormal(ray.primIdx, ray.I), ray.D));
-        return ray.t * ray.t / (lights.Length * bvh.Primitives[ray.primIdx].Area * cos_o);
+        return ray.t * ray.t / (lightAreas.Length * objectLightArea[infos[ray.primIdx].ObjIdx] * cos_o);
     }
 
     public override string ToString() => Name;

@@ -134,6 +134,42 @@ public class SceneTests
         foreach (int c in counts) Assert.InRange(c, n / 4 - 5 * Math.Sqrt(n * 3.0 / 16), n / 4 + 5 * Math.Sqrt(n * 3.0 / 16));
     }
 
+    /// <summary>
+    /// A mesh is one light, as one shape is one emitter in Mitsuba, and its points are uniform over its whole area: a
+    /// square light beside a mesh of two triangles of areas 0.5 and 1.5 gives <c>lightCount</c> 2, the mesh's points
+    /// have LIGHTAREA 2 and fall on the larger triangle three times in four (a binomial count within 5 standard
+    /// deviations), and the density a ray that meets the mesh reports (<see cref="Scene.LightPdf"/>) is that of the whole.
+    /// Picking each triangle as a light of its own, as before, gave lightCount 3 and the triangles half the points each.
+    /// </summary>
+    [Fact]
+    public void A_mesh_is_one_light_sampled_over_its_whole_area()
+    {
+        var scene = new Scene("mesh light");
+        scene.Add(new Rectangle(new Vector3(5, 0, 0), Vector3.UnitX, Vector3.UnitY), Material.Light(Vector3.One));
+        // two triangles in z = 0 facing +z: (0,0)-(1,0)-(0,1), area 0.5, and (1,0)-(1,3)-(0,1), area 1.5
+        int mesh = scene.Add(new Mesh([Vector3.Zero, Vector3.UnitX, Vector3.UnitY, new Vector3(1, 3, 0)], [0, 1, 2, 1, 3, 2]), Material.Light(Vector3.One));
+        scene.Prepare();
+        Assert.Equal(2, scene.lightCount);
+        var rng = new Rng(10UL);
+        const int n = 40_000;
+        int onMesh = 0, onLarger = 0;
+        for (int i = 0; i < n; i++)
+        {
+            LightPoint q = scene.RandomPointOnLight(ref rng);
+            if (q.objIdx != mesh) continue;
+            onMesh++;
+            Assert.Equal(2f, q.LIGHTAREA, 5);
+            if (q.P.X + q.P.Y > 1) onLarger++;
+        }
+        Assert.InRange(onMesh, n / 2 - 5 * Math.Sqrt(n / 4.0), n / 2 + 5 * Math.Sqrt(n / 4.0));
+        Assert.InRange(onLarger, 0.75 * onMesh - 5 * Math.Sqrt(onMesh * 3 / 16.0), 0.75 * onMesh + 5 * Math.Sqrt(onMesh * 3 / 16.0));
+        // A ray straight down the z axis onto the small triangle, from a distance of 2: dist^2 / (lightCount * area * cos) = 4 / (2 * 2 * 1).
+        var ray = new Ray(new Vector3(0.2f, 0.2f, 2), -Vector3.UnitZ);
+        scene.Intersect(ref ray);
+        Assert.Equal(mesh, ray.objIdx);
+        Assert.Equal(1f, scene.LightPdf(ray), 5);
+    }
+
     [Fact]
     public void Triangle_lights_are_sampled_uniformly()
     {

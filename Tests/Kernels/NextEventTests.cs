@@ -16,16 +16,16 @@ public class NextEventTests(ITestOutputHelper output)
     /// The iterative path tracer (1024 spp) and this one (256 spp) agree: |z| &lt; 5 for each of 64 blocks of the green
     /// channel (with a correct kernel the largest of 64 |z| passes 5 with probability under 1e-4). The scenes: <c>mixed</c>
     /// has every kind of light, a large dim rectangle just above the floor (the bounce finds it better than light sampling),
-    /// a small bright sphere (light sampling finds it better), a glowing tetrahedron of unequal faces (a mesh light: one pick
-    /// per triangle, whatever its area), a mirror and a glass ball (lights seen in them count in full) and a uniform sky
+    /// a small bright sphere (light sampling finds it better), a glowing tetrahedron of unequal faces (a mesh light: one light,
+    /// its faces picked by their area), a mirror and a glass ball (lights seen in them count in full) and a uniform sky
     /// (found only by bounces); <c>sphere</c> and <c>mesh</c> have one large light of that kind close to the floor, where
     /// both strategies count, so that a wrong density of either shifts their weights. The others each have light that only
     /// one way finds, or that must not be found: <c>glass</c> a lamp inside a glass ball and <c>mirror</c> a light that shines
     /// on the floor only by a mirror (the bounce finds both alone, after glass or a mirror, so it must count in full there);
     /// <c>back</c> a one-sided surface whose back the camera sees and the light shines on (it must stay black: no light sample
     /// there); <c>smooth</c> a light of two triangles whose corner normals lean 45 degrees (which side emits is the
-    /// interpolated normal's, for light sampling as for a ray that meets it); <c>sliver</c> a light whose mesh has a triangle of
-    /// edges 1.5e-10 beside its square, under a sky (light sampling picks the sliver a third of the time, at a density near 1e20
+    /// interpolated normal's, for light sampling as for a ray that meets it); <c>sliver</c> a light that is one triangle of
+    /// edges 1.5e-10 beside a square light, under a sky (light sampling picks the sliver half the time, at a density near 1e20
     /// per steradian: the weights must not overflow, or the whole sample is lost).
     /// </summary>
     [Theory]
@@ -165,8 +165,9 @@ public class NextEventTests(ITestOutputHelper output)
             case "sliver":
                 scene.environment = new Vector3(0.5f);
                 // facing down: a square off the middle, and a sliver at the middle, where coordinates that small are exact
-                Vector3[] sliver = [new(0.2f, 1, -0.4f), new(1, 1, -0.4f), new(1, 1, 0.4f), new(0.2f, 1, 0.4f), new(0, 1, 0), new(1.5e-10f, 1, 0), new(0, 1, 1.5e-10f)];
-                scene.Add(new Mesh(sliver, [0, 1, 2, 0, 2, 3, 4, 5, 6]), Material.Light(new Vector3(4)));
+                Vector3[] beside = [new(0.2f, 1, -0.4f), new(1, 1, -0.4f), new(1, 1, 0.4f), new(0.2f, 1, 0.4f)];
+                scene.Add(new Mesh(beside, [0, 1, 2, 0, 2, 3]), Material.Light(new Vector3(4)));
+                scene.Add(new Mesh([new(0, 1, 0), new(1.5e-10f, 1, 0), new(0, 1, 1.5e-10f)], [0, 1, 2]), Material.Light(new Vector3(4)));
                 break;
             default:
                 scene.environment = new Vector3(0.2f);
