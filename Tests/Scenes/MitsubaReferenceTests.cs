@@ -111,12 +111,13 @@ public sealed class MitsubaReferenceTests(ITestOutputHelper output)
 
     /// <summary>
     /// The check scenes: parts of the format the shared scenes leave out (a vertical field of view, one from a focal
-    /// length, the default Gaussian filter and the tent, transforms in document order, a matrix, disks, quads with file
-    /// normals and negative indices, computed smooth normals, a two-sided bsdf with another back, a referenced emitter,
-    /// flip_normals, a spectrum, named media, a shape without a bsdf, max_depth, hide_emitters, a lookat without up, lights
-    /// that are smooth OBJ meshes, a cube light that is also a mirror, glass of lower index than outside), against
-    /// Mitsuba's own renders of them (see the folder's README), of <paramref name="referenceSpp"/> samples per pixel. Each
-    /// loads without a warning, and its kernel is the file's integrator's (<paramref name="integratorKernel"/>).
+    /// length, one along the smaller side, clipping planes, a mirrored camera, the default Gaussian filter and the tent,
+    /// transforms in document order, a matrix, disks, quads with file normals and negative indices, computed smooth
+    /// normals, a two-sided bsdf with another back, a referenced emitter, flip_normals, a spectrum, named media, a shape
+    /// without a bsdf, max_depth, hide_emitters, a lookat without up, a dome and a disk light, lights that are smooth OBJ
+    /// meshes, a cube light that is also a mirror, glass of lower index than outside), against Mitsuba's own renders of
+    /// them (see the folder's README), of <paramref name="referenceSpp"/> samples per pixel. Each loads without a
+    /// warning, and its kernel is the file's integrator's (<paramref name="integratorKernel"/>).
     /// </summary>
     [Theory]
     [InlineData("check-direct.xml", "method2", "method2", 256, 32768)]
@@ -125,6 +126,8 @@ public sealed class MitsubaReferenceTests(ITestOutputHelper output)
     [InlineData("check-path.xml", "pathtracer", "pathtracer.nee", 128, 32768)]
     [InlineData("check-hidden.xml", "pathtracer", "pathtracer", 256, 32768)]
     [InlineData("check-hidden.xml", "pathtracer", "pathtracer.nee", 128, 32768)]
+    [InlineData("check-camera.xml", "method2", "method2", 512, 32768)]
+    [InlineData("check-camera.xml", "method2", "method1", 512, 32768)]
     [InlineData("check-cube-light.xml", "method2", "method2", 256, 32768)]
     [InlineData("check-cube-light.xml", "method2", "method1", 512, 32768)]
     [InlineData("check-glass.xml", "pathtracer", "pathtracer", 512, 32768)]
