@@ -252,8 +252,10 @@ public sealed class Scene
     }
 
     /// <summary>
-    /// The lights (<see cref="lightCount"/>) and their areas, from the primitives in BVH order: each light's primitives in
-    /// that order, their areas added up in double precision (a light of a million triangles loses nothing to rounding).
+    /// The lights (<see cref="lightCount"/>) and their areas, from the primitives in BVH order: the lights in the order of
+    /// their first primitives (so that a scene whose lights are one primitive each numbers them as when each primitive
+    /// was a light, and renders the same bytes), each light's primitives in that order, their areas added up in double
+    /// precision (a light of a million triangles loses nothing to rounding).
     /// </summary>
     private void GatherLights()
     {
@@ -265,9 +267,10 @@ public sealed class Scene
         var running = new List<double>();
         var areas = new List<float>();
         objectLightArea = new float[objects.Count];
-        for (int o = 0; o < objects.Count; o++)
+        var order = Enumerable.Range(0, objects.Count).Where(o => byObject[o] != null).OrderBy(o => byObject[o]![0]);
+        foreach (int o in order)
         {
-            if (byObject[o] is not { } own) continue;
+            List<int> own = byObject[o]!;
             double area = 0;
             foreach (int prim in own)
             {
