@@ -53,8 +53,18 @@ public static class ImageComparison
             throw new ArgumentException($"render is {render.Width}x{render.Height} but the reference is {reference.Width}x{reference.Height}");
         Image mean = render.ToImage(), variance = render.VarianceImage();
         double referenceScale = referenceSamplesPerPixel > 0 ? (double)render.SamplesPerPixel / referenceSamplesPerPixel : 0;
-        return Compare(mean, variance, reference, blockSize, referenceScale, maxZ);
+        return Compare(mean, variance, reference, blockSize, referenceScale, maxZ, ReferenceRounding(referenceSamplesPerPixel));
     }
+
+    /// <summary>
+    /// How far, relative to its value, a reference pixel of <paramref name="samplesPerPixel"/> samples may be off by its
+    /// own arithmetic: Mitsuba's film adds up each pixel's samples in 32-bit floats, and a sum of N of them can lose up
+    /// to about N float steps, N 2^-24 of its value. Where a pixel sees the same radiance in every sample (a sky, a
+    /// light seen directly) that is all the difference there is: at 16,384 spp a sky of red 0.2 came out 0.19996913,
+    /// 1.5e-4 low (the bound 9.8e-4), where a render that adds in double precision gives 0.2. At least 1e-6, float
+    /// precision, for a reference of few or no samples.
+    /// </summary>
+    public static double ReferenceRounding(int samplesPerPixel) => Math.Max(1e-6, samplesPerPixel * Math.ScaleB(1.0, -24));
 
     /// <summary>The same comparison from a mean image and its per-pixel variance of the mean.</summary>
     /// <remarks>
@@ -64,8 +74,9 @@ public static class ImageComparison
     /// of its neighbours that saw something: the variance of the block mean is bounded below by
     /// r^2 times the smallest relative variance v / m^2 among the eight neighbouring blocks with m &gt; 0.
     /// </remarks>
+    /// <param name="referenceRounding">The relative error the reference's own arithmetic may have (<see cref="ReferenceRounding"/>): the least standard error a block may have, relative to its value.</param>
     public static ComparisonResult Compare(Image mean, Image varianceOfMean, Image reference, int blockSize,
-        double referenceVarianceScale, double maxZ)
+        double referenceVarianceScale, double maxZ, double referenceRounding = 1e-6)
     {
         int blocksX = mean.Width / blockSize, blocksY = mean.Height / blockSize;
         if (blocksX == 0 || blocksY == 0) throw new ArgumentException($"image smaller than one {blockSize}x{blockSize} block");
@@ -109,8 +120,8 @@ public static class ImageComparison
                     double variance = v[bx, by, c];
                     if (double.IsFinite(relative)) variance = Math.Max(variance, relative * r[bx, by, c] * r[bx, by, c]);
                     variance *= 1 + referenceVarianceScale;
-                    // A block with no noise at all (empty space, a light seen directly) must match to float precision.
-                    double floor = 1e-6 * Math.Max(Math.Abs(r[bx, by, c]), 1e-4);
+                    // A block with no noise at all (empty space, a light seen directly) must match to the reference's precision.
+                    double floor = referenceRounding * Math.Max(Math.Abs(r[bx, by, c]), 1e-4);
                     double z = (m[bx, by, c] - r[bx, by, c]) / Math.Sqrt(variance + floor * floor);
                     sumZ2 += z * z;
                     scores++;
@@ -134,7 +145,7 @@ public static class ImageComparison
                     dm += m[bx, by, c] - r[bx, by, c];
                     vm += v[bx, by, c] * (1 + referenceVarianceScale);
                 }
-            double floor = 1e-6 * Math.Max(channelMean[c] * blocksX * blocksY, 1e-4);
+            double floor = referenceRounding * Math.Max(channelMean[c] * blocksX * blocksY, 1e-4);
             energyZ = Math.Max(energyZ, Math.Abs(dm) / Math.Sqrt(vm + floor * floor));
         }
         // Under agreement, sum z^2 is chi-square with `scores` degrees of freedom: mean 1, standard deviation

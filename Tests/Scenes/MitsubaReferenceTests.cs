@@ -115,7 +115,7 @@ public sealed class MitsubaReferenceTests(ITestOutputHelper output)
     /// transforms in document order, a matrix, disks, quads with file normals and negative indices, computed smooth
     /// normals, a two-sided bsdf with another back, a referenced emitter, flip_normals, a spectrum, named media, a shape
     /// without a bsdf, max_depth, hide_emitters, a lookat without up, a dome and a disk light, lights that are smooth OBJ
-    /// meshes, a cube light that is also a mirror, glass of lower index than outside), against Mitsuba's own renders of
+    /// meshes, a cube light that is also a mirror, glass of lower index than outside, a sky the camera sees), against Mitsuba's own renders of
     /// them (see the folder's README), of <paramref name="referenceSpp"/> samples per pixel. Each loads without a
     /// warning, and its kernel is the file's integrator's (<paramref name="integratorKernel"/>).
     /// </summary>
@@ -132,6 +132,8 @@ public sealed class MitsubaReferenceTests(ITestOutputHelper output)
     [InlineData("check-cube-light.xml", "method2", "method1", 512, 32768)]
     [InlineData("check-glass.xml", "pathtracer", "pathtracer", 512, 32768)]
     [InlineData("check-glass.xml", "pathtracer", "pathtracer.nee", 256, 32768)]
+    [InlineData("check-sky.xml", "pathtracer", "pathtracer", 512, 32768)]
+    [InlineData("check-sky.xml", "pathtracer", "pathtracer.nee", 256, 32768)]
     [InlineData("check-lights.xml", "method2", "method2", 256, 65536)]
     [InlineData("check-lights.xml", "method2", "method1", 512, 65536)]
     public void Check_scene_matches_Mitsuba(string file, string integratorKernel, string kernel, int spp, int referenceSpp)
