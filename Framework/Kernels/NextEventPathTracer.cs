@@ -109,7 +109,7 @@ public class NextEventPathTracer(Scene scene) : Kernel(scene)
     /// <summary>
     /// Veach's power heuristic (exponent 2) for a sample of density <paramref name="a"/> against the other strategy's
     /// <paramref name="b"/>: a^2 / (a^2 + b^2), written as 1 / (1 + (b / a)^2), which gives 1 for an infinite a and 0 for an
-    /// infinite b where a^2 overflows to NaN (a light triangle of nearly no area has a density near 1e20 per steradian).
+    /// infinite b where a^2 overflows to NaN (a light of nearly no area, such as a sliver triangle of its own, has a density near 1e20 per steradian).
     /// </summary>
     public static float PowerHeuristic(float a, float b)
     {

@@ -255,7 +255,8 @@ public sealed class Scene
     /// The lights (<see cref="lightCount"/>) and their areas, from the primitives in BVH order: the lights in the order of
     /// their first primitives (so that a scene whose lights are one primitive each numbers them as when each primitive
     /// was a light, and renders the same bytes), each light's primitives in that order, their areas added up in double
-    /// precision (a light of a million triangles loses nothing to rounding).
+    /// precision (a light of a million triangles loses nothing to rounding, nor does picking among them, see
+    /// <see cref="UniformDouble"/>).
     /// </summary>
     private void GatherLights()
     {
@@ -267,6 +268,7 @@ public sealed class Scene
         var running = new List<double>();
         var areas = new List<float>();
         objectLightArea = new float[objects.Count];
+        // (an object's primitives are its own material's: Prepare gives each object the material of its own index)
         var order = Enumerable.Range(0, objects.Count).Where(o => byObject[o] != null).OrderBy(o => byObject[o]![0]);
         foreach (int o in order)
         {
@@ -301,7 +303,7 @@ public sealed class Scene
     {
         int pick = rng.NextInt(lightAreas.Length);
         int first = lightStart[pick], count = lightStart[pick + 1] - first;
-        int prim = lightPrimitives[count == 1 ? first : first + ByArea(first, count, rng.RandomFloat())];
+        int prim = lightPrimitives[count == 1 ? first : first + ByArea(first, count, UniformDouble(ref rng))];
         ref Primitive p = ref bvh.Primitives[prim];
         ref PrimitiveInfo info = ref infos[prim];
         float r1 = rng.RandomFloat(), r2 = rng.RandomFloat();
@@ -333,9 +335,9 @@ public sealed class Scene
     /// <summary>
     /// Of the <paramref name="count"/> primitives of a light from <paramref name="first"/> on, the one where
     /// <paramref name="u"/> (in [0, 1)) of the light's area falls: the first whose running area exceeds it, so that
-    /// a primitive of no area is never picked. 0 for a light of no area at all (its points then weigh nothing).
+    /// a primitive of no area is never picked.
     /// </summary>
-    private int ByArea(int first, int count, float u)
+    private int ByArea(int first, int count, double u)
     {
         double target = u * lightRunningArea[first + count - 1];
         int lo = 0, hi = count - 1;
@@ -347,6 +349,12 @@ public sealed class Scene
         }
         return lo;
     }
+
+    /// <summary>
+    /// A uniform number in [0, 1) of 53 bits, from two draws: with the 24 of <see cref="Rng.RandomFloat"/> a light of ten
+    /// million triangles would pick each of them in steps of 2^-24, up to 40% away from its share of the area.
+    /// </summary>
+    private static double UniformDouble(ref Rng rng) => (((ulong)rng.NextUInt() << 21) | (rng.NextUInt() >> 11)) * Math.ScaleB(1.0, -53);
 
     /// <summary>
     /// The density per unit solid angle, seen from <c>ray.O</c>, with which light sampling (<see cref="RandomPointOnLight"/>)

@@ -708,8 +708,7 @@ public static class MitsubaLoader
         /// Mitsuba's disk, the unit disk of the xy-plane facing +z moved by <c>to_world</c>, as a fan of
         /// <see cref="DiskSegments"/> flat triangles. Their corners lie a little outside the circle, so that the fan's
         /// area, and a disk light's power, is the disk's exactly; its outline is off the circle by less than 1e-4 of the
-        /// radius. (A light of many triangles is picked triangle by triangle by Method 2, uniformly, so a disk light
-        /// beside another light gets most of the light samples: unbiased, but noisier than one primitive would be.)
+        /// radius. As a light it is one light, its triangles picked by their area (<see cref="Scene.RandomPointOnLight"/>).
         /// </summary>
         private Shape Disk(MitsubaPlugin plugin)
         {
