@@ -115,9 +115,10 @@ public sealed class MitsubaReferenceTests(ITestOutputHelper output)
     /// transforms in document order, a matrix, disks, quads with file normals and negative indices, computed smooth
     /// normals, a two-sided bsdf with another back, a referenced emitter, flip_normals, a spectrum, named media, a shape
     /// without a bsdf, max_depth, hide_emitters, a lookat without up, a dome and a disk light, lights that are smooth OBJ
-    /// meshes, a cube light that is also a mirror, glass of lower index than outside, a sky the camera sees), against Mitsuba's own renders of
-    /// them (see the folder's README), of <paramref name="referenceSpp"/> samples per pixel. Each loads without a
-    /// warning, and its kernel is the file's integrator's (<paramref name="integratorKernel"/>).
+    /// meshes, a cube light that is also a mirror, glass of lower index than outside, a smooth glass mesh, a sky the
+    /// camera sees), against Mitsuba's own renders of them (see the folder's README), of <paramref name="referenceSpp"/>
+    /// samples per pixel. Each loads without a warning, and its kernel is the file's integrator's
+    /// (<paramref name="integratorKernel"/>).
     /// </summary>
     [Theory]
     [InlineData("check-direct.xml", "method2", "method2", 256, 32768)]
@@ -132,6 +133,10 @@ public sealed class MitsubaReferenceTests(ITestOutputHelper output)
     [InlineData("check-cube-light.xml", "method2", "method1", 512, 32768)]
     [InlineData("check-glass.xml", "pathtracer", "pathtracer", 512, 32768)]
     [InlineData("check-glass.xml", "pathtracer", "pathtracer.nee", 256, 32768)]
+    [InlineData("check-smooth-glass.xml", "pathtracer", "pathtracer", 256, 32768)]
+    // Next event estimation at 1024 spp: the caustic under the glass is found only by bounces, rarely, and at 256 spp one
+    // block of floor had not yet drawn it (z -7.6 with this seed, its variance underestimated); -2.3 at 1024, -0.5 at 4096.
+    [InlineData("check-smooth-glass.xml", "pathtracer", "pathtracer.nee", 1024, 32768)]
     [InlineData("check-sky.xml", "pathtracer", "pathtracer", 512, 32768)]
     [InlineData("check-sky.xml", "pathtracer", "pathtracer.nee", 256, 32768)]
     [InlineData("check-lights.xml", "method2", "method2", 256, 65536)]
