@@ -11,7 +11,7 @@ namespace PathTracing.Kernels;
 /// other path tracers, with far less noise where lights are small.
 /// </summary>
 /// <remarks>
-/// A light is found two ways. Light sampling picks a point with density p_light (<see cref="Scene.LightPdf"/>, per unit
+/// A light is found two ways. Light sampling picks a point with density p_light (<see cref="Scene.LightPdf(in Ray)"/>, per unit
 /// solid angle); the bounce reaches a light with density p_bsdf = cos_i / pi. Each estimate is weighed by the power
 /// heuristic, w = p^2 / (p_light^2 + p_bsdf^2), so the two weights of any one path add up to one and the sum is unbiased:
 /// light sampling wins for small, distant lights, the bounce for large, close ones. A light seen by the camera or after a
@@ -90,7 +90,7 @@ public class NextEventPathTracer(Scene scene) : Kernel(scene)
         if (!(cos_i > 0) || !(cos_o > 0)) return BLACK;
         float epsilon = MathF.Max(EpsilonAt(I), EpsilonAt(light.P));
         if (Scene.IsOccluded(new Ray(I + epsilon * L, L, dist - 2 * epsilon))) return BLACK;
-        float lightPdf = dist * dist / (Scene.lightCount * light.LIGHTAREA * cos_o);
+        float lightPdf = Scene.LightPdf(dist, light.LIGHTAREA, cos_o);
         // a light point closer than 1e-19 (its squared distance below float's range) has no finite estimate: none
         if (!(lightPdf > 0)) return BLACK;
         float bsdfPdf = CosineWeightedPdf(cos_i);

@@ -31,7 +31,7 @@ public sealed class Scene
     private int[] lightPrimitives = [];
     private double[] lightRunningArea = [];
     private float[] lightAreas = [];
-    /// <summary>Per object, the whole area of the light it is (0 for an object that does not emit): for <see cref="LightPdf"/>.</summary>
+    /// <summary>Per object, the whole area of the light it is (0 for an object that does not emit): for <see cref="LightPdf(in Ray)"/>.</summary>
     private float[] objectLightArea = [];
 
     public Scene(string name) => Name = name;
@@ -366,8 +366,15 @@ public sealed class Scene
     {
         if (!ray.Hit || ray.primIdx < 0 || !materials[infos[ray.primIdx].Material].isLight) return 0;
         float cos_o = MathF.Abs(Vector3.Dot(GeometricNormal(ray.primIdx, ray.I), ray.D));
-        return ray.t * ray.t / (lightAreas.Length * objectLightArea[infos[ray.primIdx].ObjIdx] * cos_o);
+        return LightPdf(ray.t, objectLightArea[infos[ray.primIdx].ObjIdx], cos_o);
     }
+
+    /// <summary>
+    /// The same density for a point of a light of whole area <paramref name="lightArea"/> at <paramref name="distance"/>, its
+    /// cosine towards the viewer <paramref name="cos_o"/>: dist^2 / (lightCount LIGHTAREA cos_o). Light sampling weighs its
+    /// own samples by this too, so that both ways of finding a light use one density.
+    /// </summary>
+    public float LightPdf(float distance, float lightArea, float cos_o) => distance * distance / (lightAreas.Length * lightArea * cos_o);
 
     public override string ToString() => Name;
 }

@@ -138,7 +138,7 @@ public class SceneTests
     /// A mesh is one light, as one shape is one emitter in Mitsuba, and its points are uniform over its whole area: a
     /// square light beside a mesh of two triangles of areas 0.5 and 1.5 gives <c>lightCount</c> 2, the mesh's points
     /// have LIGHTAREA 2 and fall on the larger triangle three times in four (a binomial count within 5 standard
-    /// deviations), and the density a ray that meets the mesh reports (<see cref="Scene.LightPdf"/>) is that of the whole.
+    /// deviations), and the density a ray that meets the mesh reports (<see cref="Scene.LightPdf(in Ray)"/>) is that of the whole.
     /// Picking each triangle as a light of its own, as before, gave lightCount 3 and the triangles half the points each.
     /// </summary>
     [Fact]

@@ -13,7 +13,7 @@ namespace PathTracing.Tests.Kernels;
 public class NextEventTests(ITestOutputHelper output)
 {
     /// <summary>
-    /// The iterative path tracer (1024 spp) and this one (256 spp) agree: |z| &lt; 5 for each of 64 blocks of the green
+    /// The iterative path tracer (4096 spp) and this one (1024 spp) agree: |z| &lt; 5 for each of 64 blocks of the green
     /// channel (with a correct kernel the largest of 64 |z| passes 5 with probability under 1e-4). The scenes: <c>mixed</c>
     /// has every kind of light, a large dim rectangle just above the floor (the bounce finds it better than light sampling),
     /// a small bright sphere (light sampling finds it better), a glowing tetrahedron of unequal faces (a mesh light: one light,
@@ -55,7 +55,7 @@ public class NextEventTests(ITestOutputHelper output)
     }
 
     /// <summary>
-    /// <see cref="Scene.LightPdf"/> is the density of light sampling, measured two ways from a point among the lights of the
+    /// <see cref="Scene.LightPdf(in Ray)"/> is the density of light sampling, measured two ways from a point among the lights of the
     /// <c>mixed</c> scene (a rectangle, two spheres, four triangles of a mesh, and a mirror and a glass ball in the way): the solid
     /// angle of the lights' fronts in sight is 4 pi times the share of uniform directions that meet one, and it is also the mean
     /// over light samples of 1 / LightPdf for each sampled point in sight (each has density LightPdf, so each stands for that
