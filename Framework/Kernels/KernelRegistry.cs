@@ -49,13 +49,35 @@ public static class KernelRegistry
             if (!Scanned.Add(assembly)) return;
             foreach (Type type in assembly.GetTypes())
             {
-                var attribute = type.GetCustomAttribute<KernelAttribute>();
+                KernelAttribute? attribute = ReadAttribute(type);
                 if (attribute is null || type.IsAbstract) continue;
                 ConstructorInfo ctor = type.GetConstructor([typeof(Scene)])
                     ?? throw new InvalidOperationException($"kernel {type.Name} needs a public constructor taking a Scene");
                 Register(attribute.Name, attribute.Description, scene => (IKernel)ctor.Invoke([scene]), attribute.Order);
             }
         }
+    }
+
+    /// <summary>
+    /// The type's <see cref="KernelAttribute"/>, read from its metadata rather than made by
+    /// <c>GetCustomAttribute</c>: on Windows under Wine, .NET 10 aborts at its first full garbage collection
+    /// ("Internal CLR error", in <c>DynamicResolver.DestroyScout.Finalize</c>) once reflection has set an
+    /// attribute's named property a few times, and <c>Order</c> is one (docs/WINDOW.md).
+    /// </summary>
+    internal static KernelAttribute? ReadAttribute(Type type)
+    {
+        CustomAttributeData? data = type.GetCustomAttributesData().FirstOrDefault(a => a.AttributeType == typeof(KernelAttribute));
+        if (data is null) return null;
+        var attribute = new KernelAttribute((string)data.ConstructorArguments[0].Value!, (string)data.ConstructorArguments[1].Value!);
+        foreach (CustomAttributeNamedArgument named in data.NamedArguments)
+        {
+            attribute = named.MemberName switch
+            {
+                nameof(KernelAttribute.Order) => new KernelAttribute(attribute.Name, attribute.Description) { Order = (int)named.TypedValue.Value! },
+                _ => throw new InvalidOperationException($"kernel {type.Name}: KernelAttribute has no property {named.MemberName}"),
+            };
+        }
+        return attribute;
     }
 
     /// <summary>True when a kernel of that name is registered.</summary>
