@@ -8,21 +8,51 @@ namespace PathTracing.Rendering.Window;
 /// </summary>
 public static class DisplayProbe
 {
+    /// <summary>What the probe knows: a display is there, none is, or it cannot tell without opening a window.</summary>
+    public enum Answer { Yes, No, Unknown }
+
     /// <summary>
-    /// True when an X display can be opened (Linux), or on Windows and macOS, where there is no cheap
-    /// check and the window's own try/catch is the guard. <paramref name="why"/> says what failed.
+    /// False only when no window can open: on Linux, when no X display opens; on Windows, in a session with
+    /// no desktop (a service); macOS has no cheap check, so there the window's own try/catch is the guard.
+    /// <paramref name="why"/> says what was found.
     /// </summary>
-    public static bool CanOpenDisplay(out string why)
+    public static bool CanOpenDisplay(out string why) => Probe(out why) != Answer.No;
+
+    /// <summary>
+    /// Yes where a display was seen (Linux: an X display opened), No where none can be, Unknown where
+    /// only opening a window would tell (Windows and macOS): tests of the real window run on Yes only.
+    /// </summary>
+    public static Answer Probe(out string why)
     {
-        if (!OperatingSystem.IsLinux())
+        if (OperatingSystem.IsWindows())
         {
-            why = "not Linux: no X display check";
-            return true;
+            if (!Environment.UserInteractive)
+            {
+                why = "Windows: this session has no desktop (a service)";
+                return Answer.No;
+            }
+            why = "Windows: a desktop session; no check before the window opens";
+            return Answer.Unknown;
         }
+        if (OperatingSystem.IsMacOS())
+        {
+            string? sdl2 = NativeLibraries.FindSdl2();
+            why = sdl2 is null
+                ? "macOS: no check before the window opens; SDL2 not found (brew install sdl2), so OpenTK's own Cocoa back end, untested, is tried"
+                : $"macOS: no check before the window opens; SDL2 from {sdl2}";
+            return Answer.Unknown;
+        }
+        return ProbeX11(out why) ? Answer.Yes : Answer.No;
+    }
+
+    private static bool ProbeX11(out string why)
+    {
         string? display = Environment.GetEnvironmentVariable("DISPLAY");
         if (string.IsNullOrEmpty(display))
         {
-            why = "DISPLAY is not set";
+            why = string.IsNullOrEmpty(Environment.GetEnvironmentVariable("WAYLAND_DISPLAY"))
+                ? "DISPLAY is not set"
+                : "DISPLAY is not set: a Wayland session without XWayland, which the window needs";
             return false;
         }
         try

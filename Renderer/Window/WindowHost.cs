@@ -19,6 +19,7 @@ internal sealed class WindowHost : IDisposable
     private readonly GameWindow window;
     private readonly LiveSession session;
     private readonly DisplayFrame frame = new();
+    private readonly WindowCapture? capture = WindowCapture.FromEnvironment();
     private readonly int texture;
     private int textureWidth, textureHeight;
     private long nextTitle, nextRedraw;
@@ -111,6 +112,11 @@ internal sealed class WindowHost : IDisposable
             {
                 (byte[] pixels, int w, int h) = ReadPixels();
                 readBack(pixels, w, h);
+            }
+            else if (capture is { Due: true })
+            {
+                (byte[] pixels, int w, int h) = ReadPixels();
+                capture.Write(pixels, w, h);
             }
             window.SwapBuffers();
             // Redrawn now and then even without news, since a window uncovered by another needs its pixels again.

@@ -20,7 +20,7 @@ public sealed class WindowScreenshots
     {
         string? folder = Environment.GetEnvironmentVariable("PATHTRACER_WINDOW_SCREENSHOTS");
         if (string.IsNullOrEmpty(folder)) Assert.Skip("set PATHTRACER_WINDOW_SCREENSHOTS to a folder to regenerate the docs screenshots");
-        if (!DisplayProbe.CanOpenDisplay(out string why)) Assert.Skip($"no display: {why}");
+        if (DisplayProbe.Probe(out string why) != DisplayProbe.Answer.Yes) Assert.Skip($"no display: {why}");
         // Enough samples that the picture shows what each kernel converges to; on a loaded machine that takes minutes.
         int samples = int.TryParse(Environment.GetEnvironmentVariable("PATHTRACER_WINDOW_SPP"), out int n) ? n : 16;
         var options = new WindowOptions("lecture", "pathtracer", 640, 360, 1, () => 1, null, folder);
