@@ -70,10 +70,24 @@ internal static class BitmapFont
         ['*'] = "00 04 15 0E 15 04 00",
         ['#'] = "0A 0A 1F 0A 1F 0A 0A",
         ['|'] = "04 04 04 04 04 04 04",
+        [';'] = "00 0C 0C 00 0C 04 08",
+        ['"'] = "0A 0A 0A 00 00 00 00",
+        ['$'] = "04 0F 14 0E 05 1E 04",
+        ['&'] = "0C 12 14 08 15 12 0D",
+        ['@'] = "0E 11 01 0D 15 15 0E",
+        ['\\'] = "00 10 08 04 02 01 00",
+        ['^'] = "04 0A 11 00 00 00 00",
+        ['`'] = "08 04 02 00 00 00 00",
+        ['{'] = "02 04 04 08 04 04 02",
+        ['}'] = "08 04 04 02 04 04 08",
+        ['~'] = "00 00 08 15 02 00 00",
     });
 
     private static Dictionary<char, byte[]> Parse(Dictionary<char, string> rows) =>
         rows.ToDictionary(kv => kv.Key, kv => kv.Value.Split(' ').Select(h => Convert.ToByte(h, 16)).ToArray());
+
+    /// <summary>True when <paramref name="c"/> has a glyph of its own (a lower-case letter has its capital's); any other character draws as '?'.</summary>
+    public static bool HasGlyph(char c) => Glyphs.ContainsKey(char.ToUpperInvariant(c));
 
     /// <summary>Width in pixels of <paramref name="text"/> at <paramref name="scale"/>.</summary>
     public static int Measure(string text, int scale) => text.Length * Advance * scale;

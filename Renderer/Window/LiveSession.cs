@@ -20,7 +20,7 @@ namespace PathTracing.Rendering.Window;
 /// result under a lock. A change that restarts the average cancels the frame being rendered, so the window
 /// answers keys at once however slow the kernel.
 /// </remarks>
-public sealed class LiveSession : IDisposable
+public sealed partial class LiveSession : IDisposable
 {
     public const int MaxSamplesPerFrame = 16;
     /// <summary>Each + or - multiplies or divides the exposure by this (half a stop).</summary>
@@ -59,6 +59,7 @@ public sealed class LiveSession : IDisposable
     private byte[] publishedFrame;
     private int publishedWidth, publishedHeight;
     private long publishedSerial;
+    private bool publishedNoise;
     private FrameStats stats;
     private string? message;
     private long messageUntil;
@@ -94,6 +95,7 @@ public sealed class LiveSession : IDisposable
         publishedWidth = width;
         publishedHeight = height;
         stats = MakeStats();
+        HotReload.Register(this);
     }
 
     public Scene Scene { get; }
@@ -175,6 +177,7 @@ public sealed class LiveSession : IDisposable
                     displayGeneration++; // the readouts say PAUSED
                     break;
                 case Key.R: Restart(); break;
+                case Key.Home: ResetView(); break;
                 case Key.Plus or Key.KeypadPlus:
                     exposure = Math.Min(exposure * ExposureStep, 1 << 16);
                     displayGeneration++;
@@ -192,13 +195,14 @@ public sealed class LiveSession : IDisposable
                     break;
                 case Key.F:
                     split = !split;
-                    if (split) KernelFor(rightKernelIndex);
-                    KernelFor(split ? leftKernelIndex : kernelIndex);
+                    // The worker makes the kernels it lacks (after a hot reload, none are made): a constructor that
+                    // throws is then a kernel failure on screen, not an exception out of the window's KeyDown.
                     Restart();
                     break;
                 case Key.I: ShowInfo = !ShowInfo; break;
                 case Key.O: ShowOverlay = !ShowOverlay; break;
                 case Key.H: ShowHelp = !ShowHelp; break;
+                case Key.F11: ToggleFullscreen(); break;
                 case Key.Escape: CloseRequested = true; break;
                 default: used = false; break;
             }
@@ -259,43 +263,10 @@ public sealed class LiveSession : IDisposable
         frameCancel = new CancellationTokenSource();
     }
 
-    /// <summary>The window's client area changed: render at the new size from scratch.</summary>
-    public void Resize(int newWidth, int newHeight)
-    {
-        if (newWidth <= 0 || newHeight <= 0) return;
-        lock (gate)
-        {
-            if (newWidth == width && newHeight == height) return;
-            width = newWidth;
-            height = newHeight;
-            idle = false;
-            Restart();
-        }
-        wake.Set();
-    }
-
     /// <summary>The mouse pointer, in image pixels from the top-left; outside the image clears it.</summary>
     public void SetPointer(int x, int y)
     {
         (pointerX, pointerY) = (x, y);
-    }
-
-    /// <summary>
-    /// What the primary ray through the centre of pixel (<paramref name="x"/>, <paramref name="y"/>) hits:
-    /// objIdx, distance t and material (Scene.Intersect, Scene.GetMaterial), or null outside the image.
-    /// </summary>
-    public string? Probe(int x, int y)
-    {
-        Camera current;
-        int w, h;
-        lock (gate) (current, w, h) = (camera, width, height);
-        if (x < 0 || y < 0 || x >= w || y >= h) return null;
-        Ray ray = current.ForImage(w, h).Generate(x + 0.5f, y + 0.5f);
-        Scene.Intersect(ref ray);
-        if (!ray.Hit) return string.Create(CultureInfo.InvariantCulture, $"({x},{y}) objIdx -1: no hit");
-        Material material = Scene.GetMaterial(ray);
-        return string.Create(CultureInfo.InvariantCulture,
-            $"({x},{y}) objIdx {ray.objIdx} {Scene.Objects[ray.objIdx].Name}  t {ray.t:0.###}  material {material.Name}");
     }
 
     /// <summary>
@@ -306,70 +277,49 @@ public sealed class LiveSession : IDisposable
     public bool Compose(DisplayFrame frame)
     {
         string overlay = ShowOverlay ? string.Join("\n", OverlayLines()) : "";
+        Letterbox box;
+        bool noise;
         lock (gate)
         {
-            if (publishedSerial == composedSerial && overlay == composedOverlay && frame.Width == publishedWidth
-                && frame.Height == publishedHeight) return false;
-            frame.Resize(publishedWidth, publishedHeight);
-            publishedFrame.AsSpan(0, 4 * publishedWidth * publishedHeight).CopyTo(frame.Rgba);
+            box = PublishedBox();
+            noise = publishedNoise; // of the frame drawn here, read with it
+            if (publishedSerial == composedSerial && overlay == composedOverlay && frame.Width == box.WindowWidth
+                && frame.Height == box.WindowHeight) return false;
+            frame.Resize(box.WindowWidth, box.WindowHeight);
+            box.Draw(publishedFrame, frame.Rgba); // projector mode: scaled into the window, letterboxed
             composedSerial = publishedSerial;
         }
         composedOverlay = overlay;
-        if (overlay.Length > 0) DrawOverlay(frame);
+        if (overlay.Length > 0) DrawOverlay(frame, box, noise);
         return true;
     }
 
-    /// <summary>The title bar: always the readouts (without a window manager's title bar, the overlay shows them).</summary>
-    public string Title() =>
-        "PathTracer live: " + Stats + (ShowInfo ? "  |  " + (Probe(pointerX, pointerY) ?? "move the mouse over the image") : "");
-
-    private IEnumerable<string> OverlayLines()
+    private void DrawOverlay(DisplayFrame frame, Letterbox box, bool noise)
     {
-        FrameStats current = Stats;
-        foreach (string line in current.Items()) yield return line;
-        if (ShowInfo) yield return Probe(pointerX, pointerY) ?? "move the mouse over the image";
-        string? note;
-        lock (gate) note = message is not null && Stopwatch.GetTimestamp() < messageUntil ? message : null;
-        if (note is not null) yield return note;
-        if (ShowHelp)
-            foreach ((string keys, string action) in KeyHelp.Keys) yield return $"{keys}: {action}";
-    }
-
-    private void DrawOverlay(DisplayFrame frame)
-    {
-        int scale = frame.Width >= 1200 ? 2 : 1;
+        int scale = box.FontScale;
         int lineHeight = BitmapFont.LineHeight * scale, margin = 3 * scale;
         // Readouts wrap to the window's width: at 160x90 they take several short lines.
-        var lines = new List<string>();
-        string current = "";
-        foreach (string item in OverlayLines())
-        {
-            string joined = current.Length == 0 ? item : current + "  " + item;
-            if (current.Length > 0 && BitmapFont.Measure(joined, scale) > frame.Width - 2 * margin)
-            {
-                lines.Add(current);
-                current = item;
-            }
-            else current = joined;
-        }
-        if (current.Length > 0) lines.Add(current);
+        List<string> lines = OverlayLayout(frame.Width, scale);
         for (int i = 0; i < lines.Count; i++)
             BitmapFont.DrawLine(frame.Rgba, frame.Width, frame.Height, margin, margin + i * lineHeight, lines[i], scale);
         // The labels follow the frame on screen, which may still be the one from before F was pressed.
         FrameStats shown = Stats;
+        if (noise) NoiseHeatMap.DrawLegend(frame, shown.Exposure, scale);
         if (shown.RightEnergy is not null && shown.Kernel.Split(" | ") is [string leftLabel, string rightLabel])
         {
-            int middle = frame.Width / 2;
-            for (int y = 0; y < frame.Height; y++)
+            // The window column where the image's right half starts, and the picture's bottom corners.
+            int middle = box.Left + (int)(((long)(box.ImageWidth / 2) * box.PictureWidth + box.ImageWidth - 1) / box.ImageWidth);
+            for (int y = box.Top; y < box.Top + box.PictureHeight; y++)
             {
                 int p = 4 * (y * frame.Width + middle);
                 frame.Rgba[p] = frame.Rgba[p + 1] = frame.Rgba[p + 2] = 255;
             }
-            int bottom = frame.Height - margin - BitmapFont.GlyphHeight * scale;
-            BitmapFont.DrawLine(frame.Rgba, frame.Width, frame.Height, margin, bottom, leftLabel, scale);
+            int bottom = box.Top + box.PictureHeight - margin - BitmapFont.GlyphHeight * scale;
+            BitmapFont.DrawLine(frame.Rgba, frame.Width, frame.Height, box.Left + margin, bottom, leftLabel, scale);
             BitmapFont.DrawLine(frame.Rgba, frame.Width, frame.Height,
-                frame.Width - margin - BitmapFont.Measure(rightLabel, scale), bottom, rightLabel, scale);
+                box.Left + box.PictureWidth - margin - BitmapFont.Measure(rightLabel, scale), bottom, rightLabel, scale);
         }
+        DrawErrorPlot(frame, box, scale);
     }
 
     /// <summary>
@@ -395,7 +345,7 @@ public sealed class LiveSession : IDisposable
             saveRequested = false;
             show = display != shownDisplayGeneration;
             cancel = frameCancel.Token;
-            if (!reset && !save && !show && isPaused)
+            if (!reset && !save && !show && (isPaused || HasFailed(generation)))
             {
                 idle = true;
                 return false;
@@ -403,45 +353,41 @@ public sealed class LiveSession : IDisposable
         }
         if (reset)
         {
-            if (left.Width != w || left.Height != h)
-            {
-                left = new Accumulator(w, h);
-                right = new Accumulator(w, h);
-                workerFrame = new byte[4 * w * h];
-            }
-            else
-            {
-                left.Reset();
-                right.Reset();
-            }
+            left.Reset(); // the render's size is fixed: a larger window shows the picture scaled
+            right.Reset();
             accumulatedGeneration = generation;
             elapsedSeconds = 0;
             raysSinceReset = framesSinceReset = 0;
+            ResetReferenceError(isSplit, single, leftIndex, rightIndex, view, w, h);
             show = true;
         }
         if (save) Save(isSplit, single, leftIndex, rightIndex, shownExposure);
-        if (!isPaused)
+        if (!isPaused && !HasFailed(generation))
         {
-            var settings = new RenderSettings { Seed = seed, SamplesPerFrame = spp };
+            var settings = new RenderSettings { Seed = seed, SamplesPerFrame = FrameSamples(left, spp) };
             long start = Stopwatch.GetTimestamp();
             try
             {
                 long rays;
                 if (isSplit)
                 {
-                    rays = FrameRenderer.RenderFrame(KernelFor(leftIndex), view, left, settings with { EndColumn = w / 2 }, cancel);
-                    rays += FrameRenderer.RenderFrame(KernelFor(rightIndex), view, right, settings with { FirstColumn = w / 2 }, cancel);
+                    rays = RenderBoth(leftIndex, rightIndex, view, settings, cancel);
                 }
-                else rays = FrameRenderer.RenderFrame(KernelFor(single), view, left, settings, cancel);
+                else rays = RenderWith(single, view, left, settings, cancel);
                 raysSinceReset += rays;
+                elapsedSeconds += Stopwatch.GetElapsedTime(start).TotalSeconds;
+                framesSinceReset++;
+                MeasureReferenceError(isSplit);
             }
             catch (OperationCanceledException)
             {
                 accumulatedGeneration = -1; // a cancelled frame leaves the accumulator half written
                 return true;
             }
-            elapsedSeconds += Stopwatch.GetElapsedTime(start).TotalSeconds;
-            framesSinceReset++;
+            catch (KernelFailedException e)
+            {
+                Failed(e, generation); // black, with the message, until the settings change
+            }
             show = true;
         }
         if (show) Publish(isSplit, isNoise, shownExposure, display, single, leftIndex, rightIndex, isPaused, spp);
@@ -459,15 +405,7 @@ public sealed class LiveSession : IDisposable
             {
                 Accumulator source = x < middle ? left : right;
                 int i = 4 * (y * w + x);
-                if (isNoise)
-                {
-                    Vector3 variance = source.VarianceOfMean(x, y);
-                    float standardError = RTTools.Luminance(Vector3.SquareRoot(variance));
-                    Vector3 heat = ToneMapper.Heat(NoiseViewScale * shownExposure * standardError);
-                    workerFrame[i] = (byte)(heat.X * 255 + 0.5f);
-                    workerFrame[i + 1] = (byte)(heat.Y * 255 + 0.5f);
-                    workerFrame[i + 2] = (byte)(heat.Z * 255 + 0.5f);
-                }
+                if (isNoise) NoiseHeatMap.Pixel(source, x, y, shownExposure, workerFrame.AsSpan(i, 3));
                 else
                 {
                     Vector3 average = source.Average(x, y);
@@ -479,11 +417,12 @@ public sealed class LiveSession : IDisposable
             }
         });
         string kernel = isSplit ? $"{Kernels[leftIndex].Name} | {Kernels[rightIndex].Name}" : Kernels[single].Name;
-        double energy = isSplit ? left.MeanRadiance(0, middle) : left.MeanRadiance();
-        double? rightEnergy = isSplit ? right.MeanRadiance(middle, w) : null;
+        double energy = left.MeanRadiance(); // in the split screen each kernel's whole image
+        double? rightEnergy = isSplit ? right.MeanRadiance() : null;
         var newStats = new FrameStats(Scene.Name, kernel, left.SamplesPerPixel, spp, elapsedSeconds,
             framesSinceReset == 0 ? 0 : 1000 * elapsedSeconds / framesSinceReset,
             elapsedSeconds == 0 ? 0 : raysSinceReset / elapsedSeconds / 1e6, energy, rightEnergy, shownExposure, isPaused);
+        newStats = WithReferenceError(newStats);
         lock (gate)
         {
             if (publishedFrame.Length != workerFrame.Length) publishedFrame = new byte[workerFrame.Length];
@@ -492,45 +431,20 @@ public sealed class LiveSession : IDisposable
             publishedSerial++;
             stats = newStats;
             shownDisplayGeneration = display;
+            publishedNoise = isNoise;
         }
     }
 
-    private void Save(bool isSplit, int single, int leftIndex, int rightIndex, float shownExposure)
+    /// <summary>The kernel at <paramref name="index"/>, made once; made outside the lock (a student's constructor may be slow), cached under it.</summary>
+    private IKernel KernelFor(int index)
     {
-        string kernel = isSplit ? $"{Kernels[leftIndex].Name}-vs-{Kernels[rightIndex].Name}" : Kernels[single].Name;
-        string baseName = ScreenshotWriter.BaseName(Scene.Name, kernel, left.SamplesPerPixel);
-        string note;
-        IReadOnlyList<string> paths = [];
-        try
-        {
-            paths = ScreenshotWriter.Write(outputFolder, baseName, Average(isSplit), shownExposure);
-            note = $"saved {string.Join(" and ", paths.Select(Path.GetFileName))}";
-        }
-        catch (Exception e) when (e is IOException or UnauthorizedAccessException or ArgumentException)
-        {
-            note = $"could not save {baseName}: {e.Message}";
-        }
-        Console.WriteLine(note);
         lock (gate)
         {
-            savedPaths = paths;
-            message = note;
-            messageUntil = Stopwatch.GetTimestamp() + 4 * Stopwatch.Frequency;
+            if (kernels[index] is { } made) return made;
         }
+        IKernel kernel = KernelRegistry.Create(Kernels[index].Name, Scene);
+        lock (gate) return kernels[index] ??= kernel;
     }
-
-    /// <summary>The linear average on screen: the left accumulator's, with the right half's columns in the split screen.</summary>
-    private PathTracing.Imaging.Image Average(bool isSplit)
-    {
-        var image = left.ToImage();
-        if (!isSplit) return image;
-        for (int y = 0; y < image.Height; y++)
-            for (int x = image.Width / 2; x < image.Width; x++)
-                image[x, y] = right.Average(x, y);
-        return image;
-    }
-
-    private IKernel KernelFor(int index) => kernels[index] ??= KernelRegistry.Create(Kernels[index].Name, Scene);
 
     private int IndexOf(string name)
     {
@@ -569,7 +483,8 @@ public sealed class LiveSession : IDisposable
     /// <summary>Stops the worker, cancelling the frame in flight, and waits for it.</summary>
     public void Dispose()
     {
-        stop.Cancel();
+        HotReload.Unregister(this);
+        lock (gate) stop.Cancel();
         lock (gate) frameCancel.Cancel();
         wake.Set();
         try

@@ -67,7 +67,66 @@ public sealed class WindowDriver
             KeyPath = "KeyDown handler (a key sent with xdotool did not arrive)";
         }
         host.OnKeyDown(key, shift);
+        if (KeyRouter.UsCharacter(key) is char typed) host.OnKeyPress(typed);
     }
+
+    /// <summary>
+    /// Types the X keysym <paramref name="keysym"/> (for example "plus") with xdotool, as the current keyboard
+    /// layout of the X server produces it, and runs the loop until the session acted; false when xdotool is
+    /// missing or nothing was acted on within the timeout.
+    /// </summary>
+    public bool TypeKeysym(string keysym, double timeoutSeconds = 5)
+    {
+        int before = Session.KeysHandled;
+        if (windowId is null || Xdotool($"key --clearmodifiers {keysym}") is null) return false;
+        return RunUntil(() => Session.KeysHandled > before, timeoutSeconds);
+    }
+
+    /// <summary>Runs <paramref name="program"/> (a test sets the X keyboard layout with setxkbmap) and returns its output, or null when it is missing or fails.</summary>
+    public static string? Run(string program, string arguments) => RunProgram(program, arguments);
+
+    /// <summary>
+    /// Drags with the left mouse button from (<paramref name="fromX"/>, <paramref name="fromY"/>) to
+    /// (<paramref name="toX"/>, <paramref name="toY"/>) in window pixels, in <paramref name="steps"/> moves:
+    /// through the X server with xdotool when it is there, otherwise through the window's own mouse handlers.
+    /// </summary>
+    public void Drag(int fromX, int fromY, int toX, int toY, int steps = 4)
+    {
+        if (windowId is not null && Xdotool($"mousemove --window {windowId} {fromX} {fromY}") is not null)
+        {
+            RunFor(0.1);
+            Xdotool("mousedown 1");
+            RunFor(0.1);
+            for (int i = 1; i <= steps; i++)
+            {
+                Xdotool($"mousemove --window {windowId} {fromX + (toX - fromX) * i / steps} {fromY + (toY - fromY) * i / steps}");
+                RunFor(0.05);
+            }
+            Xdotool("mouseup 1");
+            RunFor(0.1);
+            return;
+        }
+        MousePath = "mouse handlers (xdotool unavailable)";
+        host.OnMouseMove(fromX, fromY);
+        host.OnMouseButton(MouseButton.Left, true, fromX, fromY);
+        for (int i = 1; i <= steps; i++) host.OnMouseMove(fromX + (toX - fromX) * i / steps, fromY + (toY - fromY) * i / steps);
+        host.OnMouseButton(MouseButton.Left, false, toX, toY);
+    }
+
+    /// <summary>Moves the mouse to (<paramref name="x"/>, <paramref name="y"/>) in window pixels: with xdotool when it is there, else through the window's handler.</summary>
+    public void MoveMouse(int x, int y)
+    {
+        if (windowId is not null && Xdotool($"mousemove --window {windowId} {x} {y}") is not null)
+        {
+            RunFor(0.2);
+            return;
+        }
+        MousePath = "mouse handlers (xdotool unavailable)";
+        host.OnMouseMove(x, y);
+    }
+
+    /// <summary>"xdotool" while every drag went through the X server.</summary>
+    public string MousePath { get; private set; } = "xdotool";
 
     /// <summary>Sets the window's client area; the session re-renders at the new size.</summary>
     public void Resize(int width, int height)
@@ -97,11 +156,13 @@ public sealed class WindowDriver
     }
 
     /// <summary>Runs xdotool and returns its output, or null when it is not installed or fails.</summary>
-    private static string? Xdotool(string arguments)
+    private static string? Xdotool(string arguments) => RunProgram("xdotool", arguments);
+
+    private static string? RunProgram(string program, string arguments)
     {
         try
         {
-            using var process = Process.Start(new ProcessStartInfo("xdotool", arguments)
+            using var process = Process.Start(new ProcessStartInfo(program, arguments)
             {
                 RedirectStandardOutput = true,
                 RedirectStandardError = true,
@@ -138,6 +199,8 @@ public sealed class WindowDriver
         Key.Right => "Right",
         Key.Up => "Up",
         Key.Down => "Down",
+        Key.F11 => "F11",
+        Key.Home => "Home",
         _ => null,
     };
 }

@@ -24,12 +24,19 @@ internal sealed class WindowHost : IDisposable
     private int textureWidth, textureHeight;
     private long nextTitle, nextRedraw;
     private bool closed;
+    private readonly KeyRouter keys;
+    private readonly MouseLook look;
 
     private WindowHost(GameWindow window, LiveSession session)
     {
         this.window = window;
         this.session = session;
-        window.KeyDown += (_, e) => OnKeyDown(e.Key, e.Shift, e.IsRepeat);
+        keys = new KeyRouter(session);
+        look = new MouseLook(session);
+        window.KeyDown += (_, e) => OnKeyDown(e.Key, e.Shift, e.IsRepeat, e.Alt || e.Control);
+        window.KeyPress += (_, e) => OnKeyPress(e.KeyChar);
+        window.MouseDown += (_, e) => OnMouseButton(e.Button, e.IsPressed, e.X, e.Y);
+        window.MouseUp += (_, e) => OnMouseButton(e.Button, e.IsPressed, e.X, e.Y);
         window.MouseMove += (_, e) => OnMouseMove(e.X, e.Y);
         window.Resize += (_, _) => session.Resize(window.ClientSize.Width, window.ClientSize.Height);
         window.Closing += (_, _) => closed = true;
@@ -72,21 +79,33 @@ internal sealed class WindowHost : IDisposable
     public bool IsOpen => !closed && window.Exists && !window.IsExiting;
 
     /// <summary>
-    /// What the KeyDown event calls: the session acts on the key, Esc closes. Held keys repeat only for
-    /// movement, exposure and samples per frame; a held Space or F would flicker.
+    /// What the KeyDown event calls: the session acts on the key (through <see cref="KeyRouter"/>, which
+    /// leaves + - [ ] to the character typed), Esc closes.
     /// </summary>
-    internal void OnKeyDown(Key key, bool shift, bool isRepeat = false)
+    internal void OnKeyDown(Key key, bool shift, bool isRepeat = false, bool altOrControl = false)
     {
-        if (isRepeat && key is Key.Space or Key.F or Key.V or Key.I or Key.O or Key.H or Key.P or Key.R) return;
-        session.HandleKey(key, shift);
+        keys.KeyDown(key, shift, isRepeat, altOrControl);
         if (session.CloseRequested) Close();
+        else if ((window.WindowState == WindowState.Fullscreen) != session.Fullscreen)
+            window.WindowState = session.Fullscreen ? WindowState.Fullscreen : WindowState.Normal; // F11
     }
 
-    private void OnMouseMove(int x, int y)
+    /// <summary>What the KeyPress event calls: the typed character, unless its key's KeyDown already acted.</summary>
+    internal void OnKeyPress(char typed) => keys.KeyPress(typed);
+
+    /// <summary>The left button starts and ends a drag that turns the camera.</summary>
+    internal void OnMouseButton(MouseButton button, bool pressed, int x, int y)
     {
-        (int w, int h) = session.Size;
+        if (button != MouseButton.Left) return;
+        if (pressed) look.Press(x, y, window.ClientSize.Width, window.ClientSize.Height);
+        else look.Release();
+    }
+
+    internal void OnMouseMove(int x, int y)
+    {
         int cw = Math.Max(1, window.ClientSize.Width), ch = Math.Max(1, window.ClientSize.Height);
-        session.SetPointer(x * w / cw, y * h / ch);
+        session.SetWindowPointer(x, y); // through the letterbox to image pixels
+        look.Move(x, y, cw, ch);
     }
 
     /// <summary>Sets the client area, as a user dragging the border would; the Resize event tells the session.</summary>

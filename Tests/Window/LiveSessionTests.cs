@@ -141,8 +141,9 @@ public sealed class LiveSessionTests : IDisposable
         Assert.Equal(1, session.SamplesPerFrame);
         session.HandleKey(Key.PageUp);
         session.HandleKey(Key.BracketRight);
+        session.Step(); // the first frame after a restart takes one sample (LectureHallTests)
         session.Step();
-        Assert.Equal(3, session.LeftAccumulator.SamplesPerPixel);
+        Assert.Equal(1 + 3, session.LeftAccumulator.SamplesPerPixel);
         Assert.Equal(3, session.Stats.SamplesPerFrame);
     }
 
@@ -214,17 +215,19 @@ public sealed class LiveSessionTests : IDisposable
         Assert.Equal("method1 | method2", session.Stats.Kernel);
         Assert.NotNull(session.Stats.RightEnergy);
 
-        // Each half holds exactly its own kernel's render of those columns (same seed, same pixels);
-        // the other accumulator's half is left untouched.
+        // Each accumulator holds exactly its own kernel's render of the whole frame (same seed, same pixels),
+        // so the two energies are of the same image.
         Scene scene = session.Scene;
         Image method1 = FrameRenderer.Render(KernelRegistry.Create("method1", scene), scene.Camera, W, H, 3, seed: 7).ToImage();
         Image method2 = FrameRenderer.Render(KernelRegistry.Create("method2", scene), scene.Camera, W, H, 3, seed: 7).ToImage();
         for (int y = 0; y < H; y++)
             for (int x = 0; x < W; x++)
             {
-                Assert.Equal(x < W / 2 ? method1[x, y] : Vector3.Zero, session.LeftAccumulator.Average(x, y));
-                Assert.Equal(x < W / 2 ? Vector3.Zero : method2[x, y], session.RightAccumulator.Average(x, y));
+                Assert.Equal(method1[x, y], session.LeftAccumulator.Average(x, y));
+                Assert.Equal(method2[x, y], session.RightAccumulator.Average(x, y));
             }
+        Assert.Equal(session.LeftAccumulator.MeanRadiance(), session.Stats.Energy);
+        Assert.Equal(session.RightAccumulator.MeanRadiance(), session.Stats.RightEnergy);
         var overlaid = new DisplayFrame();
         session.Compose(overlaid);
         int divider = 4 * (H / 2 * W + W / 2);
@@ -298,17 +301,17 @@ public sealed class LiveSessionTests : IDisposable
     }
 
     [Fact]
-    public void A_resize_renders_again_at_the_new_size()
+    public void A_resize_keeps_the_render_and_its_average_and_scales_the_picture()
     {
         using var session = Session();
         Steps(session, 2);
-        session.Resize(30, 20);
-        Assert.Equal((30, 20), session.Size);
+        session.Resize(3 * W, 3 * H);
+        Assert.Equal((W, H), session.Size);
         session.Step();
-        Assert.Equal((30, 20, 1), (session.LeftAccumulator.Width, session.LeftAccumulator.Height, session.LeftAccumulator.SamplesPerPixel));
+        Assert.Equal((W, H, 3), (session.LeftAccumulator.Width, session.LeftAccumulator.Height, session.LeftAccumulator.SamplesPerPixel));
         var frame = new DisplayFrame();
         session.Compose(frame);
-        Assert.Equal((30, 20), (frame.Width, frame.Height));
+        Assert.Equal((3 * W, 3 * H), (frame.Width, frame.Height));
     }
 
     [Fact]

@@ -30,7 +30,7 @@ public sealed class LiveWindowTests : IDisposable
 
     private static void SkipWithoutDisplay()
     {
-        if (!DisplayProbe.CanOpenDisplay(out string why)) Assert.Skip($"no display: {why}");
+        if (DisplayProbe.Probe(out string why) != DisplayProbe.Answer.Yes) Assert.Skip($"no display: {why}");
     }
 
     /// <summary>Largest difference of any colour channel between two RGBA images (alpha ignored).</summary>
@@ -100,7 +100,7 @@ public sealed class LiveWindowTests : IDisposable
             Assert.True(driver.RunUntil(() => session.IsIdle && session.Stats.SamplesPerPixel == 0), $"R did not reset {before} spp");
             driver.SendKey(Key.Space);
 
-            // Split screen: method1 on the left, method2 on the right, each in its own accumulator.
+            // Split screen: method1 on the left, method2 on the right, each the whole frame in its own accumulator.
             driver.SendKey(Key.F);
             Assert.True(driver.RunUntil(() => session.Stats.Kernel == "method1 | method2" && session.Stats.SamplesPerPixel >= 2));
             driver.SendKey(Key.Space);
@@ -113,8 +113,8 @@ public sealed class LiveWindowTests : IDisposable
             for (int y = 0; y < H; y++)
                 for (int x = 0; x < W; x++)
                 {
-                    Assert.Equal(x < W / 2 ? method1[x, y] : Vector3.Zero, session.LeftAccumulator.Average(x, y));
-                    Assert.Equal(x < W / 2 ? Vector3.Zero : method2[x, y], session.RightAccumulator.Average(x, y));
+                    Assert.Equal(method1[x, y], session.LeftAccumulator.Average(x, y));
+                    Assert.Equal(method2[x, y], session.RightAccumulator.Average(x, y));
                     expected[x, y] = x < W / 2 ? method1[x, y] : method2[x, y];
                 }
             (pixels, _, _) = driver.ReadFramebuffer();
@@ -130,11 +130,12 @@ public sealed class LiveWindowTests : IDisposable
             Assert.Equal(expected.Pixels, Pfm.Read(session.SavedPaths[1]).Pixels);
             Assert.Equal(2, Directory.GetFiles(folder).Length);
 
-            // A resize renders again at the new size.
+            // A resize keeps the render's size (projector mode): the picture is scaled into the window.
             driver.SendKey(Key.F);
             driver.SendKey(Key.Space);
             driver.Resize(120, 80);
-            Assert.True(driver.RunUntil(() => session.Stats.SamplesPerPixel >= 1 && session.LeftAccumulator.Width == 120 && session.Size == (120, 80)));
+            Assert.True(driver.RunUntil(() => session.Stats.SamplesPerPixel >= 1 && session.Letterbox.WindowWidth == 120));
+            Assert.Equal((W, H), (session.LeftAccumulator.Width, session.Size.Height));
             (_, w, h) = driver.ReadFramebuffer();
             Assert.Equal((120, 80), (w, h));
 
