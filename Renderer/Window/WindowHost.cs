@@ -38,6 +38,8 @@ internal sealed class WindowHost : IDisposable
         window.MouseDown += (_, e) => OnMouseButton(e.Button, e.IsPressed, e.X, e.Y);
         window.MouseUp += (_, e) => OnMouseButton(e.Button, e.IsPressed, e.X, e.Y);
         window.MouseMove += (_, e) => OnMouseMove(e.X, e.Y);
+        // A button released while the window had no focus never reaches it: losing focus ends the drag.
+        window.FocusedChanged += (_, _) => { if (!window.Focused) look.Release(); };
         window.Resize += (_, _) => session.Resize(window.ClientSize.Width, window.ClientSize.Height);
         window.Closing += (_, _) => closed = true;
         window.Visible = true;
