@@ -37,42 +37,14 @@ public static class MitsubaLoader
         ["direct"] = "method2",
     };
 
-    public static Scene Load(string path) => new Builder(path).Build(Read(path, path, 0));
-
-    /// <summary>Reads an XML file with line numbers, refusing DTDs and external entities; <paramref name="errorFile"/> is the file a read failure is reported against.</summary>
-    private static XDocument Read(string path, string errorFile, int errorLine)
+    public static Scene Load(string path)
     {
-        XDocument document;
-        try
-        {
-            // A device or a pipe is refused before it is opened (a pipe's opening waits for a writer).
-            if (SceneFiles.LooksEmpty(path))
-                throw new SceneLoadException(errorFile, errorLine, $"the scene file{(errorFile == path ? "" : $" \"{path}\"")} is empty, or not a regular file (a device or a pipe?)");
-            var settings = new XmlReaderSettings
-            {
-                DtdProcessing = DtdProcessing.Prohibit,
-                MaxCharactersInDocument = MaxFileCharacters,
-                XmlResolver = null,
-            };
-            using XmlReader reader = XmlReader.Create(path, settings);
-            document = XDocument.Load(reader, LoadOptions.SetLineInfo);
-        }
-        catch (XmlException e)
-        {
-            throw new SceneLoadException(path, e.LineNumber, $"not well-formed XML: {e.Message}");
-        }
-        catch (Exception e) when (e is IOException or UnauthorizedAccessException or ArgumentException or NotSupportedException)
-        {
-            throw new SceneLoadException(errorFile, errorLine, $"cannot read the scene file{(errorFile == path ? "" : $" \"{path}\"")}: {e.Message}");
-        }
-        return document;
+        var budget = new MitsubaXml.Budget();
+        return new Builder(path, budget).Build(MitsubaXml.Read(path, path, 0, budget));
     }
 
-    /// <summary>How deep <c>include</c>s may nest: deeper is taken for a file that includes itself.</summary>
-    private const int MaxIncludeDepth = 16;
-
     /// <summary>Turns one document into a scene; it holds the per-file state.</summary>
-    private sealed class Builder(string path)
+    private sealed class Builder(string path, MitsubaXml.Budget budget)
     {
         private readonly MitsubaContext context = new(path);
         private readonly Dictionary<XElement, Material> materials = new();
@@ -96,6 +68,8 @@ public static class MitsubaLoader
             var scene = new Scene(Path.GetFileNameWithoutExtension(path)) { Source = path, DefaultKernel = PathTracing.Kernels.KernelRegistry.DefaultName };
             bool haveSensor = false;
             XElement? integrator = null;
+            // Once, not once per film: many films would make it quadratic.
+            var referenced = root.Descendants("ref").Select(r => r.Attribute("id")?.Value).OfType<string>().ToHashSet(StringComparer.Ordinal);
             foreach (XElement element in root.Elements())
             {
                 switch (element.Name.LocalName)
@@ -131,7 +105,7 @@ public static class MitsubaLoader
                     case "film" or "sampler" or "rfilter":
                         // One with an id is for the sensor or film that refs it, which reads it there. Mitsuba keeps one that
                         // nothing refs among the scene's children, where nothing reads it.
-                        if (!root.Descendants("ref").Any(r => r.Attribute("id") is XAttribute id && id.Value == element.Attribute("id")?.Value))
+                        if (!(element.Attribute("id") is XAttribute id && referenced.Contains(id.Value)))
                             context.Warn(element, $"a <{element.Name.LocalName}> directly inside <scene> that nothing <ref>s has no effect (as in Mitsuba); ignored");
                         break;
                     default:
@@ -152,24 +126,25 @@ public static class MitsubaLoader
         {
             foreach (XElement include in root.Elements("include").ToList())
             {
-                if (depth >= MaxIncludeDepth) throw context.Error(include, $"includes nest deeper than {MaxIncludeDepth} files: does a file include itself?");
+                if (depth >= MitsubaLimits.MaxIncludeDepth) throw context.Error(include, $"includes nest deeper than {MitsubaLimits.MaxIncludeDepth} files: does a file include itself?");
+                // The depth alone lets a few files that each include the next several times make millions of reads.
+                if (--budget.IncludedFiles < 0) throw context.Error(include, $"more than {MitsubaLimits.MaxIncludedFiles} included files (counting each include of a file again)");
                 context.CheckAttributes(include, "filename");
                 string name = context.RequireAttribute(include, "filename");
                 string file = FindFile(include, name, "included");
-                XElement included = Read(file, context.FileOf(include), MitsubaContext.Line(include)).Root
+                XElement included = MitsubaXml.Read(file, context.FileOf(include), MitsubaContext.Line(include), budget).Root
                     ?? throw context.Error(include, $"included file \"{MitsubaContext.Shorten(name)}\" has no root element");
                 MitsubaContext.MarkSource(included, file);
                 if (included.Name.LocalName != "scene")
                     throw context.Error(included, $"the root element is <{MitsubaContext.Shorten(included.Name.LocalName)}>, expected <scene> (this loader includes whole scenes only)");
                 CheckVersion(included);
                 ExpandIncludes(included, depth + 1);
-                foreach (XElement child in included.Elements().ToList())
-                {
-                    // Moved, not copied, so that each keeps its line; and marked, as it leaves the included root behind.
-                    child.Remove();
-                    MitsubaContext.MarkSource(child, file);
-                    include.AddBeforeSelf(child);
-                }
+                // Moved, not copied, so that each keeps its line; and marked, as it leaves the included root behind. All at
+                // once: removing children one by one walks the list each time, quadratic in a file of many elements.
+                List<XElement> children = [.. included.Elements()];
+                included.RemoveNodes();
+                foreach (XElement child in children) MitsubaContext.MarkSource(child, file);
+                include.AddBeforeSelf(children);
                 include.Remove();
             }
         }
@@ -195,6 +170,7 @@ public static class MitsubaLoader
             {
                 throw context.Error(at, $"bad {what} file name \"{MitsubaContext.Shorten(name)}\": {e.Message}");
             }
+            if (Directory.Exists(file)) throw context.Error(at, $"{what} file \"{MitsubaContext.Shorten(name)}\" is a folder, not a file ({file})");
             if (!File.Exists(file)) throw context.Error(at, $"{what} file \"{MitsubaContext.Shorten(name)}\" not found (looked for {file})");
             return file;
         }
@@ -437,7 +413,11 @@ public static class MitsubaLoader
         private Material Material(XElement element)
         {
             if (materials.TryGetValue(element, out Material? known)) return known;
-            if (!building.Add(element)) throw context.Error(element, "this <bsdf> contains itself (through a ref)");
+            if (building.Contains(element)) throw context.Error(element, "this <bsdf> contains itself (through a ref)");
+            // The bsdfs being built are the recursion's depth: a chain of refs, each a twosided around the next, would overflow the stack.
+            if (building.Count >= MitsubaLimits.MaxBsdfDepth)
+                throw context.Error(element, $"bsdfs nest deeper than {MitsubaLimits.MaxBsdfDepth}, inside one another or through refs");
+            building.Add(element);
             var plugin = new MitsubaPlugin(context, element);
             string name = plugin.DisplayName;
             Material material;
@@ -693,12 +673,16 @@ public static class MitsubaLoader
             Matrix4x4 m = plugin.Transform("to_world");
             // Mitsuba's radius is the length to_world gives the x axis.
             float scale = new Vector3(m.M11, m.M12, m.M13).Length();
-            if (!(scale > 0) || !float.IsFinite(scale))
+            if (!(scale > 0))
                 throw context.Error(plugin.Element, "a sphere's to_world shrinks its x axis to nothing (degenerate sphere)");
+            // The renderer squares the radius, and a distant centre makes its hit distances overflow.
+            Vector3 placed = Vector3.Transform(center, m);
+            if (!(radius * scale <= MitsubaLimits.MaxMagnitude) || !(MathF.Max(MathF.Abs(placed.X), MathF.Max(MathF.Abs(placed.Y), MathF.Abs(placed.Z))) <= MitsubaLimits.MaxMagnitude))
+                throw context.Error(plugin.Element, $"a sphere of radius {radius * scale:G3} at {placed} (after to_world) is larger or farther than {MitsubaLimits.MaxMagnitude:G3}: its hit distances would overflow a float");
             if (!MitsubaTransform.IsRotationTimes(m, scale, 1e-4f))
                 context.Warn(plugin.Element, $"a sphere's to_world should only scale uniformly, rotate and translate; as Mitsuba does, the sphere keeps the radius along its x axis ({radius * scale:G5})");
             // As in Mitsuba, a mirroring to_world turns the sphere inside out, and flip_normals turns it back.
-            return new PathTracing.Sphere(Vector3.Transform(center, m), radius * scale, inward: FlipNormals(plugin) ^ (m.GetDeterminant() < 0) ^ mirrored);
+            return new PathTracing.Sphere(placed, radius * scale, inward: FlipNormals(plugin) ^ (m.GetDeterminant() < 0) ^ mirrored);
         }
 
         /// <summary>Triangles of the fan a disk becomes.</summary>

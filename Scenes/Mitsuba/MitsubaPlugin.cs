@@ -180,18 +180,19 @@ internal sealed class MitsubaPlugin
     {
         XElement? e = Get(name, "rgb", "float", "integer", "spectrum");
         if (e is null) return fallback;
+        Vector3 color = ColorValue(name, e, emitter);
+        // One check for every form a colour takes: a reflectance in [0, 1], a radiance that the renderer's products do not overflow.
+        if (emitter) MitsubaLimits.CheckRadiance(context, e, name, color);
+        else MitsubaLimits.CheckReflectance(context, e, name, color);
+        return color;
+    }
+
+    private Vector3 ColorValue(string name, XElement e, bool emitter)
+    {
         string text = Value(e);
-        if (e.Name.LocalName == "rgb")
-        {
-            Vector3 rgb = Named(name, () => context.Triple(e, "value", text, allowOne: true));
-            // Mitsuba's RGB modes make a BSDF's <rgb> a bounded sRGB texture, which refuses a component outside [0, 1]
-            // (srgb.cpp); an emitter's is unbounded. (A <float> is not bounded, and is taken as it is.)
-            // (A NaN or infinity is left to the material's own check, which names it.)
-            bool finite = float.IsFinite(rgb.X) && float.IsFinite(rgb.Y) && float.IsFinite(rgb.Z);
-            if (!emitter && finite && Vector3.Clamp(rgb, Vector3.Zero, Vector3.One) != rgb)
-                throw context.Error(e, $"{name}: the <rgb> {rgb} of a reflectance must lie in [0, 1], as in Mitsuba (an emitter's radiance may be larger)");
-            return rgb;
-        }
+        // Mitsuba's RGB modes make a BSDF's <rgb> a bounded sRGB texture, which refuses a component outside [0, 1]
+        // (srgb.cpp); an emitter's is unbounded. Checked by the caller, as every other form is.
+        if (e.Name.LocalName == "rgb") return Named(name, () => context.Triple(e, "value", text, allowOne: true));
         float[] values = Named(name, () => context.Numbers(e, "value", text));
         if (values.Length != 1)
             throw context.Error(e, $"{name}: only a constant <{e.Name.LocalName}> (one number) is supported; use <rgb> for colours");

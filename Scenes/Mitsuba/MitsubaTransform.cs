@@ -25,6 +25,7 @@ internal static class MitsubaTransform
                 _ => throw context.Error(step, $"unknown transform element <{MitsubaContext.Shorten(step.Name.LocalName)}>; expected translate, scale, rotate, lookat or matrix"),
             };
         }
+        MitsubaLimits.CheckTransform(context, transform, result);
         // Shapes move points with Vector3.Transform, which ignores the last column: it must be (0, 0, 0, 1).
         if (result.M14 != 0 || result.M24 != 0 || result.M34 != 0 || result.M44 != 1)
             throw context.Error(transform, "a projective transform (a <matrix> whose last row is not 0 0 0 1) is not supported");

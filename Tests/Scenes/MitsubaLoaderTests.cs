@@ -876,7 +876,8 @@ public sealed class MitsubaLoaderTests : IDisposable
         Assert.True(Load("""<sensor type="perspective"><transform name="to_world"><scale x="-1"/><lookat origin="0, 0, 5" target="0, 0, 0" up="0, 1, 0"/></transform></sensor>""").Camera.Mirrored);
         Fails("""<shape type="sphere"><bsdf type="diffuse"><rgb name="reflectance" value="1.5, 0.2, 0.2"/></bsdf></shape>""", 2, "must lie in [0, 1]");
         Fails("""<shape type="sphere"><bsdf type="conductor"><rgb name="specular_reflectance" value="2"/></bsdf></shape>""", 2, "must lie in [0, 1]");
-        Assert.Equal(new Vector3(1.5f), Only(Load("""<shape type="sphere"><bsdf type="diffuse"><float name="reflectance" value="1.5"/></bsdf></shape>""")).Material.albedo);
+        // However it is written: a <float> or a <spectrum> above 1 is refused as an <rgb> is (one check for all).
+        Fails("""<shape type="sphere"><bsdf type="diffuse"><float name="reflectance" value="1.5"/></bsdf></shape>""", 2, "must lie in [0, 1]");
         Assert.Equal(new Vector3(5), Only(Load("""<shape type="sphere"><emitter type="area"><rgb name="radiance" value="5"/></emitter></shape>""")).Material.emittance);
         Fails("""<shape type="sphere"><bsdf type="twosided"><bsdf type="dielectric"/></bsdf></shape>""", 2, "a twosided cannot wrap a dielectric");
         Fails("""<shape type="sphere"><bsdf type="twosided"><boolean name="allow_transmission" value="true"/><bsdf type="dielectric"/></bsdf></shape>""", 2, "allow_transmission is not supported");

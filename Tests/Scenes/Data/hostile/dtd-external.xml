@@ -1,0 +1,3 @@
+<!-- expect: a DTD -->
+<!DOCTYPE scene SYSTEM "file:///etc/passwd">
+<scene version="3.0.0"/>

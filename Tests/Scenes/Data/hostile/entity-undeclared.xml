@@ -1,0 +1,2 @@
+<!-- expect: undeclared entity -->
+<scene version="3.0.0"><default name="x" value="&lol;"/></scene>

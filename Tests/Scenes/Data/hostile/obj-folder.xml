@@ -1,0 +1,2 @@
+<!-- expect: is a folder -->
+<scene version="3.0.0"><shape type="obj"><string name="filename" value="."/></shape></scene>

@@ -1,0 +1,2 @@
+<!-- expect: overflow a float -->
+<scene version="3.0.0"><shape type="sphere"><float name="radius" value="1e30"/></shape></scene>
