@@ -4,8 +4,8 @@ namespace PathTracing.Rendering;
 
 /// <summary>
 /// The program: <c>dotnet run --project Renderer</c> opens the live window; <c>render</c>, <c>bench</c> and
-/// <c>list</c> work headless (see <see cref="Cli.Cli"/>). During a render the first Ctrl+C stops after
-/// the current frame and writes what was accumulated; a second one ends the process at once.
+/// <c>list</c> work headless (see <see cref="Cli.Cli"/>). During a render the first Ctrl+C, SIGTERM or SIGHUP
+/// stops after the current frame and writes what was accumulated; a second one ends the process at once.
 /// </summary>
 internal static class Program
 {

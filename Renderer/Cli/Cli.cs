@@ -84,6 +84,11 @@ public static class Cli
             context.Error.WriteLine($"error: not written yet: {e.Message}");
             return ExitCodes.Unexpected;
         }
+        catch (OutOfMemoryException e)
+        {
+            context.Error.WriteLine($"error: out of memory: {e.Message} Try a smaller --size, fewer --threads, or close other programs.");
+            return ExitCodes.Unexpected;
+        }
         catch (InsufficientExecutionStackException e)
         {
             // Most likely a kernel whose recursion never ends, stopped by Scene.Intersect before the stack overflows.

@@ -57,26 +57,29 @@ internal static class RenderCommand
         Scene scene = SceneSetup.LoadScene(request.Scene, context.Error);
         string kernelName = SceneSetup.KernelName(scene, request.Kernel);
         string path = request.Out ?? $"{SceneSetup.SceneLabel(request.Scene)}-{kernelName}.png";
-        OutputFile.CheckFolder(path);
-        var kernel = SceneSetup.CreateKernel(kernelName, scene);
+        OutputFile.FormatOf(path);
+        // From the probe of the output's folder to the end of the write, the signals are handled: one
+        // stops the render after its frame and lets the write finish, a second deletes the temporary file
+        // before the process ends.
+        using var signals = new SignalScope(context);
+        OutputFile.CheckWritable(path);
         ImageSize size = request.Size ?? new ImageSize(scene.DefaultWidth, scene.DefaultHeight);
+        MemoryCheck.Check(size, request.Size is null && !SceneSetup.IsBuiltIn(request.Scene) ? request.Scene : null);
+        var kernel = SceneSetup.CreateKernel(kernelName, scene);
         int? samples = request.SamplesPerPixel ?? (request.Time is null ? scene.DefaultSamplesPerPixel : null);
         var plan = new RenderPlan(samples, request.Time, request.SamplesPerFrame, request.Seed, request.Threads);
 
-        RenderOutcome outcome;
-        using (var ctrlC = new CtrlCScope(context))
-            outcome = ProgressiveRender.Run(kernel, size, plan, ProgressDisplay.For(context), $"{scene.Name} {kernelName} {size}", ctrlC.Token);
+        RenderOutcome outcome = ProgressiveRender.Run(kernel, size, plan, ProgressDisplay.For(context), $"{scene.Name} {kernelName} {size}", signals.Token);
         Accumulator accumulator = outcome.Accumulator;
         if (outcome.Interrupted)
             context.Error.WriteLine($"interrupted: writing the {accumulator.SamplesPerPixel} spp accumulated so far");
         if (accumulator.InvalidSamples > 0)
             context.Error.WriteLine($"warning: {accumulator.InvalidSamples} samples were NaN or infinite and counted as black (a kernel bug)");
-
         OutputFile.Write(path, accumulator.ToImage(), request.Exposure);
         context.Out.WriteLine(string.Create(CultureInfo.InvariantCulture,
             $"{scene.Name}  {kernelName}  {size}  {accumulator.SamplesPerPixel} spp  {outcome.Elapsed.TotalSeconds:F2} s  " +
             $"{ProgressiveRender.MegaRaysPerSecond(outcome.Rays, outcome.Elapsed):F2} Mrays/s  " +
             $"energy {accumulator.MeanRadiance():G6}  -> {path}"));
-        return outcome.Interrupted ? ExitCodes.Interrupted : ExitCodes.Ok;
+        return signals.SignalExitCode ?? (outcome.Interrupted ? ExitCodes.Interrupted : ExitCodes.Ok);
     }
 }

@@ -15,11 +15,16 @@ internal static class SceneSetup
     public static void RegisterKernels() => KernelRegistry.AddAssembly(typeof(AssignmentsAssembly).Assembly);
 
     /// <summary>
-    /// The scene of that name or file; a scene error (exit 3) prints as "file:line: problem". The loader's
-    /// warnings (harmless attributes it ignores) go to <paramref name="warnings"/>, one line each.
+    /// The scene of that name or file; a name that is neither is a usage error (exit 2), an error in a
+    /// scene file (exit 3) prints as "file:line: problem". The loader's warnings (harmless attributes it
+    /// ignores) go to <paramref name="warnings"/>, one line each.
     /// </summary>
     public static Scene LoadScene(string nameOrPath, TextWriter warnings)
     {
+        if (!IsBuiltIn(nameOrPath) && !File.Exists(nameOrPath))
+            throw new CliException(ExitCodes.Usage,
+                $"--scene: '{nameOrPath}' is neither a built-in scene nor a file; built-in scenes: {string.Join(", ", SceneLibrary.BuiltIn.Select(s => s.Name))}" +
+                " (see 'PathTracing.Renderer list'), or the path of a Mitsuba 3 scene file (.xml)");
         Scene scene;
         try
         {
@@ -69,10 +74,14 @@ internal static class SceneSetup
         }
     }
 
+    /// <summary>Whether <paramref name="nameOrPath"/> names a built-in scene (not a file).</summary>
+    public static bool IsBuiltIn(string nameOrPath) =>
+        SceneLibrary.BuiltIn.Any(s => string.Equals(s.Name, nameOrPath, StringComparison.OrdinalIgnoreCase));
+
     /// <summary>A short name for a scene argument, for file names and messages: the built-in name, or a file's name without folder and extension.</summary>
     public static string SceneLabel(string nameOrPath)
     {
-        if (SceneLibrary.BuiltIn.Any(s => string.Equals(s.Name, nameOrPath, StringComparison.OrdinalIgnoreCase)))
+        if (IsBuiltIn(nameOrPath))
             return nameOrPath.ToLowerInvariant();
         string name = Path.GetFileNameWithoutExtension(nameOrPath);
         return name.Length > 0 ? name : "scene";

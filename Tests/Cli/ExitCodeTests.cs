@@ -75,11 +75,13 @@ public sealed class ExitCodeTests
     [InlineData("render")]
     [InlineData("bench")]
     [InlineData("window")]
-    public void An_unknown_scene_exits_3_and_names_it(string command)
+    public void An_unknown_scene_name_exits_2_and_lists_the_scenes(string command)
     {
         CliRun run = CliRun.Of(command, "--scene", "no-such-scene", "--size", "8x8");
-        Assert.Equal(ExitCodes.Scene, run.ExitCode);
+        Assert.Equal(ExitCodes.Usage, run.ExitCode);
+        Assert.Contains("--scene", run.Error);
         Assert.Contains("no-such-scene", run.Error);
+        foreach (string scene in new[] { "lecture", "cornell", "furnace" }) Assert.Contains(scene, run.Error);
         AssertNoStackTrace(run);
     }
 
@@ -96,18 +98,102 @@ public sealed class ExitCodeTests
     }
 
     [Fact]
-    public void An_output_that_cannot_replace_what_is_there_exits_4_after_rendering_and_leaves_no_temporary_file()
+    public void An_output_that_is_a_folder_exits_4_before_rendering()
     {
-        // A folder named like the output: the folder exists, so the render runs, and only the final rename fails.
         using var folder = new TemporaryFolder();
         string blocked = folder.File("out.pfm");
         Directory.CreateDirectory(blocked);
-        CliRun run = CliRun.Of("render", "--scene", "cornell", "--size", "8x8", "--spp", "1", "--out", blocked);
+        CliRun run = RenderTo(blocked);
         Assert.Equal(ExitCodes.Output, run.ExitCode);
-        Assert.Contains("out.pfm", run.Error);
-        AssertNoStackTrace(run);
+        Assert.Contains($"'{blocked}': it is a folder", run.Error);
+        AssertBeforeRendering(run);
         Assert.Equal(["out.pfm"], folder.Entries());
         Assert.Empty(Directory.EnumerateFileSystemEntries(blocked));
+    }
+
+    [Fact]
+    public void An_output_under_a_regular_file_exits_4_before_rendering_and_says_it_is_a_file()
+    {
+        using var folder = new TemporaryFolder();
+        File.WriteAllText(folder.File("notes.txt"), "a file, not a folder");
+        string path = Path.Combine(folder.File("notes.txt"), "out.png");
+        CliRun run = RenderTo(path);
+        Assert.Equal(ExitCodes.Output, run.ExitCode);
+        Assert.Contains($"'{folder.File("notes.txt")}' is a file, not a folder", run.Error);
+        Assert.Contains(path, run.Error);
+        AssertBeforeRendering(run);
+        Assert.Equal(["notes.txt"], folder.Entries());
+    }
+
+    [Fact]
+    public void An_output_in_a_folder_that_takes_no_files_exits_4_before_rendering_naming_the_users_path()
+    {
+        // /proc takes no new files, even for root (a chmod-ed folder would not stop root).
+        if (!OperatingSystem.IsLinux() || !Directory.Exists("/proc/self")) Assert.Skip("needs Linux's /proc");
+        CliRun run = RenderTo("/proc/out.pfm");
+        Assert.Equal(ExitCodes.Output, run.ExitCode);
+        Assert.Contains("'/proc/out.pfm'", run.Error);
+        AssertBeforeRendering(run);
+        Assert.False(File.Exists("/proc/out.pfm"));
+    }
+
+    [Fact]
+    [System.Runtime.Versioning.UnsupportedOSPlatform("windows")]
+    public void An_output_in_a_read_only_folder_exits_4_before_rendering()
+    {
+        if (OperatingSystem.IsWindows()) Assert.Skip("Unix permissions");
+        if (Environment.UserName == "root" || Environment.GetEnvironmentVariable("USER") == "root")
+            Assert.Skip("running as root, which may write into a read-only folder (the /proc test covers the probe)");
+        using var folder = new TemporaryFolder();
+        string locked = folder.File("locked");
+        Directory.CreateDirectory(locked);
+        File.SetUnixFileMode(locked, UnixFileMode.UserRead | UnixFileMode.UserExecute);
+        try
+        {
+            CliRun run = RenderTo(Path.Combine(locked, "out.pfm"));
+            Assert.Equal(ExitCodes.Output, run.ExitCode);
+            Assert.Contains("not writable", run.Error);
+            AssertBeforeRendering(run);
+            Assert.Empty(Directory.EnumerateFileSystemEntries(locked));
+        }
+        finally
+        {
+            File.SetUnixFileMode(locked, UnixFileMode.UserRead | UnixFileMode.UserWrite | UnixFileMode.UserExecute);
+        }
+    }
+
+    [Fact]
+    public void A_234_character_file_name_is_written_and_leaves_no_temporary_file()
+    {
+        using var folder = new TemporaryFolder();
+        string name = new string('n', 230) + ".pfm";
+        CliRun run = RenderTo(folder.File(name));
+        Assert.True(run.ExitCode == ExitCodes.Ok, run.ToString());
+        Assert.Equal([name], folder.Entries());
+    }
+
+    [Fact]
+    public void A_file_name_longer_than_255_bytes_exits_4_before_rendering()
+    {
+        using var folder = new TemporaryFolder();
+        string name = new string('n', 252) + ".pfm";
+        CliRun run = RenderTo(folder.File(name));
+        Assert.Equal(ExitCodes.Output, run.ExitCode);
+        Assert.Contains("256 bytes", run.Error);
+        AssertBeforeRendering(run);
+        Assert.Empty(folder.Entries());
+    }
+
+    [Fact]
+    public void Out_of_memory_exits_1_saying_so_with_a_suggestion()
+    {
+        var error = new StringWriter();
+        int code = global::PathTracing.Rendering.Cli.Cli.Guard(new CliContext(new StringWriter(), error),
+            () => throw new OutOfMemoryException("Array dimensions exceeded supported range."));
+        Assert.Equal(ExitCodes.Unexpected, code);
+        Assert.StartsWith("error: out of memory: ", error.ToString());
+        Assert.Contains("--size", error.ToString());
+        Assert.DoesNotContain("unexpected", error.ToString());
     }
 
     [Fact]
@@ -144,6 +230,17 @@ public sealed class ExitCodeTests
         Assert.Equal(ExitCodes.Ok, run.ExitCode);
         Assert.Contains("Usage:", run.Out);
         Assert.Contains("--scene", run.Out);
+    }
+
+    private static CliRun RenderTo(string path) =>
+        CliRun.Of("render", "--scene", "furnace", "--size", "8x8", "--spp", "1", "--out", path);
+
+    /// <summary>No progress line: the check came before the render, not after it.</summary>
+    private static void AssertBeforeRendering(CliRun run)
+    {
+        Assert.DoesNotContain("100%", run.Error);
+        Assert.DoesNotContain(".tmp", run.Error);
+        AssertNoStackTrace(run);
     }
 
     private static void AssertNoStackTrace(CliRun run)
