@@ -74,7 +74,7 @@ internal static class RenderCommand
         if (outcome.Interrupted)
             context.Error.WriteLine($"interrupted: writing the {accumulator.SamplesPerPixel} spp accumulated so far");
         if (accumulator.InvalidSamples > 0)
-            context.Error.WriteLine($"warning: {accumulator.InvalidSamples} samples were NaN or infinite and counted as black (a kernel bug)");
+            context.Error.WriteLine($"warning: {accumulator.InvalidSamples} samples were NaN or infinite and counted as black (a kernel that divides by zero, or a scene whose values overflow a float)");
         OutputFile.Write(path, accumulator.ToImage(), request.Exposure);
         context.Out.WriteLine(string.Create(CultureInfo.InvariantCulture,
             $"{scene.Name}  {kernelName}  {size}  {accumulator.SamplesPerPixel} spp  {outcome.Elapsed.TotalSeconds:F2} s  " +
