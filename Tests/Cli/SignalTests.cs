@@ -87,6 +87,20 @@ public sealed class SignalTests
     }
 
     [Fact]
+    public void The_window_refuses_an_image_larger_than_the_memory_before_opening_with_exit_2()
+    {
+        // Without a display the headless fallback refuses it as render does; this is the window's own check.
+        if (PathTracing.Rendering.Window.DisplayProbe.Probe(out string why) != PathTracing.Rendering.Window.DisplayProbe.Answer.Yes)
+            Assert.Skip($"no display: {why}");
+        using var folder = new TemporaryFolder();
+        using var program = new RendererProcess(["window", "--scene", "furnace", "--size", "4096x4096"],
+            new Dictionary<string, string> { ["DOTNET_GCHeapHardLimit"] = "0x20000000" }, folder.Path);
+        Assert.True(program.WaitForExit(Patience) == ExitCodes.Usage, program.ToString());
+        Assert.Contains("--size 4096x4096", program.Error);
+        Assert.Empty(folder.Entries());
+    }
+
+    [Fact]
     public void A_scene_files_film_larger_than_the_memory_is_refused_with_exit_3_naming_the_file()
     {
         using var folder = new TemporaryFolder();
