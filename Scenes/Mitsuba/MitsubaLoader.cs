@@ -19,7 +19,7 @@ namespace PathTracing.Scenes.Mitsuba;
 /// </remarks>
 public static class MitsubaLoader
 {
-    /// <summary>The largest film side accepted, so a corrupt file cannot ask for an image that exhausts memory.</summary>
+    /// <summary>The largest film side accepted, so a corrupt file cannot ask for an absurd size; whether an accepted size fits this machine's memory the renderer checks before allocating (Renderer/Cli/MemoryCheck.cs).</summary>
     public const int MaxFilmSize = 16384;
     /// <summary>The largest sample count accepted.</summary>
     public const int MaxSampleCount = 1 << 20;
