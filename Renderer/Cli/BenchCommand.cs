@@ -63,7 +63,7 @@ internal static class BenchCommand
         SceneSetup.RegisterKernels();
         IReadOnlyList<string> kernels = all ? KernelRegistry.All.Select(k => k.Name).ToArray() : [SceneSetup.KernelName(scene, kernelName)];
         ImageSize size = requestedSize ?? new ImageSize(scene.DefaultWidth, scene.DefaultHeight);
-        MemoryCheck.Check(size, requestedSize is null ? sceneName : null);
+        MemoryCheck.Check(size, requestedSize, sceneName);
         // More threads than cores still run on the cores there are: "per core" divides by the cores used.
         int threadsUsed = Math.Min(threads ?? Environment.ProcessorCount, Environment.ProcessorCount);
         var settings = new RenderSettings { Seed = seed, SamplesPerFrame = samplesPerFrame, MaxThreads = threads ?? -1 };
@@ -87,7 +87,7 @@ internal static class BenchCommand
             }
         }
         WriteTable(context, scene.Name, size, threadsUsed, samplesPerFrame, warmup, measured, results);
-        return ctrlC.SignalExitCode ?? (ctrlC.Token.IsCancellationRequested ? ExitCodes.Interrupted : ExitCodes.Ok);
+        return ctrlC.ExitCode(ctrlC.Token.IsCancellationRequested);
     }
 
     private static BenchResult Measure(IKernel kernel, string name, ImageSize size, RenderSettings settings, TimeSpan warmup,

@@ -22,11 +22,12 @@ internal static class MemoryCheck
     public static long Estimate(ImageSize size) => (long)size.Width * size.Height * BytesPerPixel;
 
     /// <summary>
-    /// Throws when <paramref name="size"/> does not fit: exit 2 naming <c>--size</c> when
-    /// <paramref name="sceneFile"/> is null (the size came from the command line), else exit 3 naming
-    /// the scene file whose film asked for it.
+    /// Throws when <paramref name="size"/>, the <paramref name="requested"/> <c>--size</c> or else the scene's own,
+    /// does not fit: exit 2 naming <c>--size</c> when it came from the command line, exit 3 naming the scene file
+    /// <paramref name="sceneNameOrPath"/> when its film asked for it (a built-in scene's size is the command line's to change).
     /// </summary>
-    public static void Check(ImageSize size, string? sceneFile) => Check(size, sceneFile, GC.GetGCMemoryInfo().TotalAvailableMemoryBytes);
+    public static void Check(ImageSize size, ImageSize? requested, string sceneNameOrPath) =>
+        Check(size, requested is null && !SceneSetup.IsBuiltIn(sceneNameOrPath) ? sceneNameOrPath : null, GC.GetGCMemoryInfo().TotalAvailableMemoryBytes);
 
     public static void Check(ImageSize size, string? sceneFile, long availableBytes)
     {

@@ -64,7 +64,7 @@ internal static class RenderCommand
         using var signals = new SignalScope(context);
         OutputFile.CheckWritable(path);
         ImageSize size = request.Size ?? new ImageSize(scene.DefaultWidth, scene.DefaultHeight);
-        MemoryCheck.Check(size, request.Size is null && !SceneSetup.IsBuiltIn(request.Scene) ? request.Scene : null);
+        MemoryCheck.Check(size, request.Size, request.Scene);
         var kernel = SceneSetup.CreateKernel(kernelName, scene);
         int? samples = request.SamplesPerPixel ?? (request.Time is null ? scene.DefaultSamplesPerPixel : null);
         var plan = new RenderPlan(samples, request.Time, request.SamplesPerFrame, request.Seed, request.Threads);
@@ -80,6 +80,6 @@ internal static class RenderCommand
             $"{scene.Name}  {kernelName}  {size}  {accumulator.SamplesPerPixel} spp  {outcome.Elapsed.TotalSeconds:F2} s  " +
             $"{ProgressiveRender.MegaRaysPerSecond(outcome.Rays, outcome.Elapsed):F2} Mrays/s  " +
             $"energy {accumulator.MeanRadiance():G6}  -> {path}"));
-        return signals.SignalExitCode ?? (outcome.Interrupted ? ExitCodes.Interrupted : ExitCodes.Ok);
+        return signals.ExitCode(outcome.Interrupted);
     }
 }

@@ -42,6 +42,9 @@ internal sealed class SignalScope : IDisposable
     /// <summary>The exit code of the first signal received (130, 143, 129), or null when none came.</summary>
     public int? SignalExitCode { get; private set; }
 
+    /// <summary>The command's exit code: the signal's that stopped it, else 130 when the context's token stopped it, else 0.</summary>
+    public int ExitCode(bool interrupted) => SignalExitCode ?? (interrupted ? ExitCodes.Interrupted : ExitCodes.Ok);
+
     private void OnSignal(PosixSignalContext signal)
     {
         if (Interlocked.Increment(ref received) > 1)

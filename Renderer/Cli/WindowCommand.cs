@@ -49,7 +49,7 @@ internal static class WindowCommand
         string kernelName = SceneSetup.KernelName(scene, kernel);
         ImageSize size = requestedSize ?? new ImageSize(scene.DefaultWidth, scene.DefaultHeight);
         // The window's accumulators, or its headless fallback's, must fit as a render's would.
-        MemoryCheck.Check(size, requestedSize is null && !SceneSetup.IsBuiltIn(sceneName) ? sceneName : null);
+        MemoryCheck.Check(size, requestedSize, sceneName);
         string fallbackFile = $"{SceneSetup.SceneLabel(sceneName)}-{kernelName}.png";
         int Fallback() => Cli.Guard(context, () => RenderCommand.Execute(context, new RenderRequest(
             sceneName, kernelName, size, SamplesPerPixel: null, Time: null, SamplesPerFrame: 1, seed, Threads: null, Exposure: 1, fallbackFile)));
