@@ -68,16 +68,12 @@ public static class KernelRegistry
     {
         CustomAttributeData? data = type.GetCustomAttributesData().FirstOrDefault(a => a.AttributeType == typeof(KernelAttribute));
         if (data is null) return null;
-        var attribute = new KernelAttribute((string)data.ConstructorArguments[0].Value!, (string)data.ConstructorArguments[1].Value!);
+        string name = (string)data.ConstructorArguments[0].Value!, description = (string)data.ConstructorArguments[1].Value!;
+        int? order = null;
         foreach (CustomAttributeNamedArgument named in data.NamedArguments)
-        {
-            attribute = named.MemberName switch
-            {
-                nameof(KernelAttribute.Order) => new KernelAttribute(attribute.Name, attribute.Description) { Order = (int)named.TypedValue.Value! },
-                _ => throw new InvalidOperationException($"kernel {type.Name}: KernelAttribute has no property {named.MemberName}"),
-            };
-        }
-        return attribute;
+            order = named.MemberName == nameof(KernelAttribute.Order) ? (int)named.TypedValue.Value!
+                : throw new InvalidOperationException($"kernel {type.Name}: KernelAttribute has no property {named.MemberName}");
+        return order is int given ? new KernelAttribute(name, description) { Order = given } : new KernelAttribute(name, description);
     }
 
     /// <summary>True when a kernel of that name is registered.</summary>

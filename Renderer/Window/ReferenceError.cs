@@ -37,7 +37,8 @@ public static class ReferenceImages
         LightEstimate estimate = EstimateOf(kernelName);
         if (estimate == LightEstimate.Unknown) return null;
         string folder, stem;
-        if (scene.Source == "built in")
+        bool builtIn = scene.Source == "built in"; // Scene.Source's value for a scene made in C#
+        if (builtIn)
         {
             // The built-in Cornell box is cbox-boxes.xml object for object (Tests/Scenes/CornellSceneFileTests.cs), at no depth limit.
             if (!string.Equals(scene.Name, "cornell", StringComparison.OrdinalIgnoreCase) || scene.MaxDepth != -1) return null;
@@ -50,7 +51,7 @@ public static class ReferenceImages
         string named = Path.Combine(folder, stem + (estimate == LightEstimate.DirectLight ? ".direct.pfm" : ".path.pfm"));
         if (File.Exists(named)) return named;
         string own = Path.Combine(folder, stem + ".pfm");
-        return scene.Source != "built in" && File.Exists(own) && EstimateOf(scene.DefaultKernel) == estimate ? own : null;
+        return !builtIn && File.Exists(own) && EstimateOf(scene.DefaultKernel) == estimate ? own : null;
     }
 
     /// <summary>The reference image for <paramref name="kernelName"/> on <paramref name="scene"/> rendered at <paramref name="width"/> x <paramref name="height"/>, or null.</summary>
