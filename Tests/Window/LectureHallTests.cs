@@ -8,6 +8,7 @@ using PathTracing.Rendering;
 using PathTracing.Rendering.Window;
 using PathTracing.Scenes;
 using Xunit;
+using static PathTracing.Tests.Window.SessionHelpers;
 
 namespace PathTracing.Tests.Window;
 
@@ -21,11 +22,6 @@ public sealed class LectureHallTests
 {
     private static LiveSession Session(string scene = "cornell", string? kernel = "method2", int w = 40, int h = 24) =>
         new(SceneLibrary.Load(scene), kernel, w, h, seed: 7, outputFolder: Path.GetTempPath());
-
-    private static void Steps(LiveSession session, int count)
-    {
-        for (int i = 0; i < count; i++) session.Step();
-    }
 
     [Fact]
     public void The_letterbox_scales_keeping_the_aspect_ratio_and_maps_the_mouse_back()

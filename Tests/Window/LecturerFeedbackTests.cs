@@ -6,6 +6,7 @@ using PathTracing.Rendering;
 using PathTracing.Rendering.Window;
 using PathTracing.Scenes;
 using Xunit;
+using static PathTracing.Tests.Window.SessionHelpers;
 
 namespace PathTracing.Tests.Window;
 
@@ -26,19 +27,6 @@ public sealed class LecturerFeedbackTests : IDisposable
     {
         KernelRegistry.AddAssembly(typeof(PathTracing.Assignments.AssignmentsAssembly).Assembly);
         return new(SceneLibrary.Load(scene), kernel, w, h, seed: 7, outputFolder: folder);
-    }
-
-    private static void Steps(LiveSession session, int count)
-    {
-        for (int i = 0; i < count; i++) session.Step();
-    }
-
-    private static byte[] Shown(LiveSession session)
-    {
-        if (session.ShowOverlay) session.HandleKey(Key.O);
-        var frame = new DisplayFrame();
-        session.Compose(frame);
-        return frame.Rgba;
     }
 
     private static Key NumberKey(int index) => index == 9 ? Key.Number0 : Key.Number1 + index;

@@ -6,6 +6,7 @@ using PathTracing.Kernels;
 using PathTracing.Rendering;
 using PathTracing.Rendering.Window;
 using PathTracing.Scenes;
+using static PathTracing.Tests.Window.SessionHelpers;
 
 namespace PathTracing.Tests.Window;
 
@@ -23,19 +24,6 @@ public sealed class LiveSessionTests : IDisposable
 
     private LiveSession Session(string scene = "cornell", string? kernel = "method2", int w = W, int h = H) =>
         new(SceneLibrary.Load(scene), kernel, w, h, seed: 7, outputFolder: folder);
-
-    private static void Steps(LiveSession session, int count)
-    {
-        for (int i = 0; i < count; i++) session.Step();
-    }
-
-    private static byte[] Shown(LiveSession session)
-    {
-        if (session.ShowOverlay) session.HandleKey(Key.O);
-        var frame = new DisplayFrame();
-        session.Compose(frame);
-        return frame.Rgba;
-    }
 
     [Fact]
     public void Starts_with_the_named_kernel_or_the_scenes_default()

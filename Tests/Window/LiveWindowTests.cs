@@ -5,6 +5,7 @@ using PathTracing.Kernels;
 using PathTracing.Rendering;
 using PathTracing.Rendering.Window;
 using Xunit;
+using static PathTracing.Tests.Window.SessionHelpers;
 
 namespace PathTracing.Tests.Window;
 
@@ -31,16 +32,6 @@ public sealed class LiveWindowTests : IDisposable
     private static void SkipWithoutDisplay()
     {
         if (DisplayProbe.Probe(out string why) != DisplayProbe.Answer.Yes) Assert.Skip($"no display: {why}");
-    }
-
-    /// <summary>Largest difference of any colour channel between two RGBA images (alpha ignored).</summary>
-    private static int LargestDifference(byte[] a, byte[] b)
-    {
-        Assert.Equal(a.Length, b.Length);
-        int largest = 0;
-        for (int i = 0; i < a.Length; i++)
-            if (i % 4 != 3) largest = Math.Max(largest, Math.Abs(a[i] - b[i]));
-        return largest;
     }
 
     private static void WaitIdle(WindowDriver driver) =>

@@ -2,6 +2,7 @@ using OpenTK.Input;
 using PathTracing.Imaging;
 using PathTracing.Rendering.Window;
 using Xunit;
+using static PathTracing.Tests.Window.SessionHelpers;
 
 namespace PathTracing.Tests.Window;
 
@@ -14,15 +15,6 @@ namespace PathTracing.Tests.Window;
 public sealed class ProjectorWindowTests
 {
     private const int W = 160, H = 90;
-
-    private static int LargestDifference(byte[] a, byte[] b)
-    {
-        Assert.Equal(a.Length, b.Length);
-        int largest = 0;
-        for (int i = 0; i < a.Length; i++)
-            if (i % 4 != 3) largest = Math.Max(largest, Math.Abs(a[i] - b[i]));
-        return largest;
-    }
 
     [Fact]
     public void A_larger_window_shows_the_same_render_scaled_and_the_mouse_probes_through_the_letterbox()
