@@ -56,28 +56,29 @@ internal static class NoiseHeatMap
     /// </summary>
     public static void DrawLegend(DisplayFrame frame, float exposure, int scale)
     {
-        int margin = 3 * scale, lineHeight = BitmapFont.LineHeight * scale, glyph = BitmapFont.GlyphHeight * scale;
-        int labelsTop = frame.Height - margin - glyph;
-        int markerTop = labelsTop - lineHeight, barTop = markerTop - lineHeight;
+        int glyph = BitmapFont.GlyphHeight * scale;
         (string low, string high, string marker) = Labels(exposure);
-        int barLeft = margin + BitmapFont.Measure(low + " ", scale), barWidth = 48 * scale;
-        BitmapFont.DrawLine(frame.Rgba, frame.Width, frame.Height, margin, barTop, low, scale);
+        ((int barLeft, int barTop), (int markerLeft, int markerTop), int barWidth) = Layout(frame.Height, scale);
+        BitmapFont.DrawLine(frame.Rgba, frame.Width, frame.Height, markerLeft, barTop, low, scale);
         for (int i = 0; i < barWidth; i++)
         {
             Vector3 heat = ToneMapper.Heat(i / (float)(barWidth - 1));
             Fill(frame, barLeft + i, barTop, 1, glyph, ((byte)(heat.X * 255 + 0.5f), (byte)(heat.Y * 255 + 0.5f), (byte)(heat.Z * 255 + 0.5f)));
         }
         BitmapFont.DrawLine(frame.Rgba, frame.Width, frame.Height, barLeft + barWidth + BitmapFont.Advance * scale, barTop, high, scale);
-        Fill(frame, margin, markerTop, BitmapFont.GlyphWidth * scale, glyph, NoEstimate);
-        BitmapFont.DrawLine(frame.Rgba, frame.Width, frame.Height, margin + BitmapFont.Advance * scale * 2, markerTop, marker, scale);
+        Fill(frame, markerLeft, markerTop, BitmapFont.GlyphWidth * scale, glyph, NoEstimate);
+        BitmapFont.DrawLine(frame.Rgba, frame.Width, frame.Height, markerLeft + BitmapFont.Advance * scale * 2, markerTop, marker, scale);
     }
 
-    /// <summary>Where <see cref="DrawLegend"/> puts the bar's first pixel and the marker's swatch (the tests look there).</summary>
+    /// <summary>
+    /// Where <see cref="DrawLegend"/> puts the bar's first pixel and the marker's swatch, above the split screen's
+    /// labels: the marker one line up from the bottom margin, the bar a line above it, after the low end's label.
+    /// </summary>
     public static ((int X, int Y) Bar, (int X, int Y) Marker, int BarWidth) Layout(int frameHeight, int scale)
     {
         int margin = 3 * scale, lineHeight = BitmapFont.LineHeight * scale, glyph = BitmapFont.GlyphHeight * scale;
         int markerTop = frameHeight - margin - glyph - lineHeight;
-        return ((margin + BitmapFont.Measure("0 ", scale), markerTop - lineHeight), (margin, markerTop), 48 * scale);
+        return ((margin + BitmapFont.Measure(Labels(1).Low + " ", scale), markerTop - lineHeight), (margin, markerTop), 48 * scale);
     }
 
     private static void Fill(DisplayFrame frame, int left, int top, int w, int h, (byte R, byte G, byte B) colour)
