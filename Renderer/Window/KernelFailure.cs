@@ -45,13 +45,7 @@ public sealed partial class LiveSession
     private void Failed(KernelFailedException e, int generation)
     {
         Console.Error.WriteLine($"{e.Message} ({e.InnerException?.GetType().Name}); pick another kernel");
-        left.Reset();
-        right.Reset();
-        elapsedSeconds = 0;
-        raysSinceReset = framesSinceReset = 0;
-        leftSeconds = rightSeconds = 0; // nor the error of the frames before it: the picture is black
-        leftError = rightError = null;
-        errorHistory.Clear();
+        ClearMeasurements(); // nor the error of the frames before it: the picture is black
         lock (gate)
         {
             failedGeneration = generation;

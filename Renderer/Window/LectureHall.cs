@@ -97,14 +97,26 @@ public sealed partial class LiveSession
     }
 
     /// <summary>
-    /// After a restart: the references of the kernels on screen (of what each estimates, at the render's size), no
-    /// error yet. A reference is of the scene's own camera: after a move, a turn or a drag there is none until Home.
+    /// The worker starts over (a restart, or a kernel that failed): empty averages, and no time, rays, frames or
+    /// error measured yet.
     /// </summary>
-    private void ResetReferenceError(bool isSplit, int single, int leftIndex, int rightIndex, Camera view, int w, int h)
+    private void ClearMeasurements()
     {
+        left.Reset();
+        right.Reset();
+        elapsedSeconds = 0;
+        raysSinceReset = framesSinceReset = 0;
         leftSeconds = rightSeconds = 0;
         leftError = rightError = null;
         errorHistory.Clear();
+    }
+
+    /// <summary>
+    /// After a restart: the references of the kernels on screen (of what each estimates, at the render's size).
+    /// A reference is of the scene's own camera: after a move, a turn or a drag there is none until Home.
+    /// </summary>
+    private void FindReferences(bool isSplit, int single, int leftIndex, int rightIndex, Camera view, int w, int h)
+    {
         bool ownView = ReferenceEquals(view, Scene.Camera);
         leftReference = ownView ? ReferenceImages.Find(Scene, Kernels[isSplit ? leftIndex : single].Name, w, h) : null;
         rightReference = ownView && isSplit ? ReferenceImages.Find(Scene, Kernels[rightIndex].Name, w, h) : null;

@@ -353,12 +353,9 @@ public sealed partial class LiveSession : IDisposable
         }
         if (reset)
         {
-            left.Reset(); // the render's size is fixed: a larger window shows the picture scaled
-            right.Reset();
+            ClearMeasurements(); // the render's size is fixed: a larger window shows the picture scaled
             accumulatedGeneration = generation;
-            elapsedSeconds = 0;
-            raysSinceReset = framesSinceReset = 0;
-            ResetReferenceError(isSplit, single, leftIndex, rightIndex, view, w, h);
+            FindReferences(isSplit, single, leftIndex, rightIndex, view, w, h);
             show = true;
         }
         if (save) Save(isSplit, single, leftIndex, rightIndex, shownExposure);
