@@ -40,12 +40,15 @@ public static class MitsubaLimits
     /// <summary>An emitter's radiance, once converted to RGB: finite and at most <see cref="MaxMagnitude"/>.</summary>
     internal static void CheckRadiance(MitsubaContext context, XElement at, string name, Vector3 value)
     {
-        float largest = MathF.Max(MathF.Abs(value.X), MathF.Max(MathF.Abs(value.Y), MathF.Abs(value.Z)));
-        if (!(largest <= MaxMagnitude))
+        if (!WithinMagnitude(value))
             throw context.Error(at, $"{name}: the radiance {value} is larger than {MaxMagnitude:G3}: the renderer's samples of it would overflow a float");
     }
 
     /// <summary>A transform whose numbers are finite and at most <see cref="MaxMagnitude"/>, so that its areas and determinant are finite too.</summary>
+    /// <summary>Whether every component of <paramref name="value"/> is at most <see cref="MaxMagnitude"/> in size (false for a NaN).</summary>
+    internal static bool WithinMagnitude(Vector3 value) =>
+        MathF.Max(MathF.Abs(value.X), MathF.Max(MathF.Abs(value.Y), MathF.Abs(value.Z))) <= MaxMagnitude;
+
     internal static void CheckTransform(MitsubaContext context, XElement at, Matrix4x4 m)
     {
         for (int i = 0; i < 4; i++)

@@ -677,7 +677,7 @@ public static class MitsubaLoader
                 throw context.Error(plugin.Element, "a sphere's to_world shrinks its x axis to nothing (degenerate sphere)");
             // The renderer squares the radius, and a distant centre makes its hit distances overflow.
             Vector3 placed = Vector3.Transform(center, m);
-            if (!(radius * scale <= MitsubaLimits.MaxMagnitude) || !(MathF.Max(MathF.Abs(placed.X), MathF.Max(MathF.Abs(placed.Y), MathF.Abs(placed.Z))) <= MitsubaLimits.MaxMagnitude))
+            if (!(radius * scale <= MitsubaLimits.MaxMagnitude) || !MitsubaLimits.WithinMagnitude(placed))
                 throw context.Error(plugin.Element, $"a sphere of radius {radius * scale:G3} at {placed} (after to_world) is larger or farther than {MitsubaLimits.MaxMagnitude:G3}: its hit distances would overflow a float");
             if (!MitsubaTransform.IsRotationTimes(m, scale, 1e-4f))
                 context.Warn(plugin.Element, $"a sphere's to_world should only scale uniformly, rotate and translate; as Mitsuba does, the sphere keeps the radius along its x axis ({radius * scale:G5})");
