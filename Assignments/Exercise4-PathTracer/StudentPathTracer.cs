@@ -6,7 +6,7 @@ namespace PathTracing.Assignments;
 
 /// <summary>
 /// Exercise 4: the path tracer of slide 31, for diffuse surfaces: a ray that leaves the scene brings back
-/// <c>Scene.environment</c>, a ray that hits a light its emittance, and a ray that hits a diffuse surface
+/// <c>Scene.Environment</c>, a ray that hits a light its emittance, and a ray that hits a diffuse surface
 /// goes on in a random direction, recursively.
 /// </summary>
 [Kernel("student.pathtracer", "Exercise 4: your path tracer (slide 31)", Order = 13)]

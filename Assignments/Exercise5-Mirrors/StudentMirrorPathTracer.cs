@@ -12,7 +12,7 @@ namespace PathTracing.Assignments;
 public class StudentMirrorPathTracer(Scene scene) : Kernel(scene)
 {
     /// <summary>
-    /// Slide 37's <c>Sample(ray)</c>. Start from your Exercise 4 code. <c>material.reflectivity</c> is
+    /// Slide 37's <c>Sample(ray)</c>. Start from your Exercise 4 code. <c>material.Reflectivity</c> is
     /// the probability that a hit reflects as a mirror (1 for <c>material.isMirror</c>), <c>material.albedo</c>
     /// the mirror's tint, <see cref="RTTools.Reflect"/> the mirror direction.
     /// </summary>

@@ -12,9 +12,9 @@ namespace PathTracing.Assignments;
 public class StudentGlassPathTracer(Scene scene) : Kernel(scene)
 {
     /// <summary>
-    /// Slide 38's <c>Sample(ray)</c>. Start from your Exercise 5 code. <c>material.refractivity</c> is the
-    /// probability of a dielectric interaction, <c>material.ior</c> the glass's index of refraction (outside
-    /// is air, 1), <c>ray.backFacing</c> tells a ray leaving the glass from one entering it.
+    /// Slide 38's <c>Sample(ray)</c>. Start from your Exercise 5 code. <c>material.Refractivity</c> is the
+    /// probability of a dielectric interaction, <c>material.Ior</c> the glass's index of refraction (outside
+    /// is air, 1), <c>ray.BackFacing</c> tells a ray leaving the glass from one entering it.
     /// <see cref="RTTools.Fresnel"/> and <see cref="RTTools.Refract"/> do the optics.
     /// </summary>
     public override Vector3 Sample(Ray ray, ref Rng rng)

@@ -30,7 +30,7 @@ public static class GlassChecks
         float n = GradingScenes.GlassIor;
         var probes = new ProbeSet(
             "the glass always refracts: a path must reflect with the Fresnel probability R and refract with 1 - R (slide 38)",
-            "the indices of refraction are swapped: entering glass goes from n1 = 1 (air) to n2 = ior, leaving it (ray.backFacing) the other way",
+            "the indices of refraction are swapped: entering glass goes from n1 = 1 (air) to n2 = ior, leaving it (ray.BackFacing) the other way",
             "the chosen ray is also weighted by its Fresnel probability: choosing with probability R already accounts for R")
         {
             Hint = "Check Refract's result (false: total internal reflection, reflect instead) and that new rays start at I + D * EPSILON.",
@@ -40,7 +40,7 @@ public static class GlassChecks
         foreach (Ray ray in GradingScenes.PixelCentres(scene, 8, 8))
         {
             Ray hit = GradingScenes.Traced(scene, ray);
-            if (!hit.Hit || hit.backFacing || scene.GetMaterial(hit).refractivity < 1) continue;
+            if (!hit.Hit || hit.BackFacing || scene.GetMaterial(hit).Refractivity < 1) continue;
             float cosI = -Vector3.Dot(hit.D, hit.N);
             float R = Fresnel(cosI, 1, n);
             float sinT = MathF.Sqrt(MathF.Max(0, 1 - cosI * cosI)) / n, cosT = MathF.Sqrt(1 - sinT * sinT);

@@ -23,9 +23,9 @@ public static class GradingScenes
         var scene = new Scene("tinted furnace")
         {
             Camera = new Camera(new Vector3(0, 0, 5), Vector3.Zero, Vector3.UnitY, 30),
-            environment = Vector3.One,
+            Environment = Vector3.One,
         };
-        scene.Add(new Sphere(Vector3.Zero, 1), new Material { albedo = FurnaceAlbedo, twoSided = false, Name = "tinted" }, "sphere");
+        scene.Add(new Sphere(Vector3.Zero, 1), new Material { albedo = FurnaceAlbedo, TwoSided = false, Name = "tinted" }, "sphere");
         return scene;
     }
 
@@ -72,7 +72,7 @@ public static class GradingScenes
         var scene = new Scene("white open box")
         {
             Camera = new Camera(new Vector3(0, 2.6f, 2.6f), new Vector3(0, 0.3f, 0), Vector3.UnitY, 45),
-            environment = Vector3.One,
+            Environment = Vector3.One,
         };
         Material white = Material.Diffuse(Vector3.One, "white");
         scene.Add(new Rectangle(new Vector3(-1, 0, 1), new Vector3(2, 0, 0), new Vector3(0, 0, -2)), white, "floor");
@@ -179,7 +179,7 @@ public static class GradingScenes
         var scene = new Scene($"{kind} sphere under the sky")
         {
             Camera = new Camera(new Vector3(0, 0, 5), Vector3.Zero, Vector3.UnitY, 30),
-            environment = Vector3.One,
+            Environment = Vector3.One,
         };
         scene.Add(new Sphere(Vector3.Zero, 1), material, $"{kind} sphere");
         return scene;

@@ -33,7 +33,7 @@ public static class KernelProbes
     {
         var mistakes = FurnaceMistakes(albedo);
         var set = new ProbeSet(mistakes.Select(m => m.Message).ToArray());
-        Vector3 sky = scene.environment;
+        Vector3 sky = scene.Environment;
         foreach (Ray ray in GradingScenes.PixelCentres(scene, grid, grid))
         {
             Ray hit = GradingScenes.Traced(scene, ray);

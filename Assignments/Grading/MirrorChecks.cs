@@ -47,7 +47,7 @@ public static class MirrorChecks
         foreach (Ray ray in GradingScenes.PixelCentres(scene, 10, 10))
         {
             Ray hit = GradingScenes.Traced(scene, ray);
-            if (!hit.Hit || !scene.GetMaterial(hit).isMirror || hit.backFacing) continue;
+            if (!hit.Hit || !scene.GetMaterial(hit).isMirror || hit.BackFacing) continue;
             Vector3 seen = Mirrored(scene, hit);
             Vector3 diffuse = DirectLightIntegral.At(scene, hit.I, hit.N, GradingScenes.MirrorTint, lit.Lights).Correct;
             probes.Add(ray, GradingScenes.MirrorTint * seen, seen, diffuse);
@@ -61,8 +61,8 @@ public static class MirrorChecks
         float r = GradingScenes.HalfMirrorReflectivity;
         Vector3 albedo = GradingScenes.HalfMirrorAlbedo;
         var probes = new ProbeSet(
-            "the half mirror is treated as a full mirror: it must reflect as a mirror only with probability material.reflectivity (slide 37's question)",
-            "the half mirror is treated as diffuse: with probability material.reflectivity a hit reflects as a mirror (slide 37's question)",
+            "the half mirror is treated as a full mirror: it must reflect as a mirror only with probability material.Reflectivity (slide 37's question)",
+            "the half mirror is treated as diffuse: with probability material.Reflectivity a hit reflects as a mirror (slide 37's question)",
             "the mirror part ignores the albedo (the tint): return material.albedo * Sample(r)",
             "the reflectivity is used twice: choosing the mirror with probability reflectivity already accounts for it, do not also multiply by it");
         foreach (Ray ray in GradingScenes.PixelCentres(scene, 10, 10))

@@ -693,7 +693,7 @@ internal sealed unsafe partial class Bvh
             int prim = Prim.GetElement(lane);
             if (prim < 0) return false;
             ray.t = T.GetElement(lane);
-            ray.primIdx = prim;
+            ray.PrimIdx = prim;
             ray.u = U.GetElement(lane);
             ray.v = V.GetElement(lane);
             return true;

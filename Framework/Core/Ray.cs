@@ -25,9 +25,9 @@ public struct Ray
     /// <summary>The object hit, or <c>-1</c>. One object (a box, a mesh) may hold several primitives.</summary>
     public int objIdx;
     /// <summary>The primitive (triangle, quad, sphere) hit inside the object, or <c>-1</c>.</summary>
-    public int primIdx;
+    public int PrimIdx;
     /// <summary>True when the ray hit the back of the surface: from inside a sphere or glass, or behind a sheet.</summary>
-    public bool backFacing;
+    public bool BackFacing;
     /// <summary>Barycentric or surface coordinates of the hit, for interpolated normals.</summary>
     internal float u, v;
 
@@ -39,8 +39,8 @@ public struct Ray
         this.t = t;
         N = default;
         objIdx = -1;
-        primIdx = -1;
-        backFacing = false;
+        PrimIdx = -1;
+        BackFacing = false;
         u = v = 0;
     }
 

@@ -15,9 +15,9 @@ public abstract class DirectLightKernel(Scene scene) : Kernel(scene)
     public sealed override Vector3 Sample(Ray ray, ref Rng rng)
     {
         Scene.Intersect(ref ray);
-        if (!ray.Hit) return Scene.environment;
+        if (!ray.Hit) return Scene.Environment;
         Material material = Scene.GetMaterial(ray);
-        if (material.isLight && !material.reflects) return Scene.Emittance(ray);
+        if (material.isLight && !material.Reflects) return Scene.Emittance(ray);
         Vector3 reflected = Reflected(in ray, material, ref rng);
         // a light that also reflects (a scene file's light with a bsdf, as Mitsuba has them) adds what it emits
         return material.isLight ? Scene.Emittance(ray) + reflected : reflected;
@@ -29,13 +29,13 @@ public abstract class DirectLightKernel(Scene scene) : Kernel(scene)
         switch (material.ChooseLobe(rng.RandomFloat()))
         {
             case Lobe.Mirror:
-                if (ray.backFacing && !material.twoSided) return BLACK;
+                if (ray.BackFacing && !material.TwoSided) return BLACK;
                 return material.albedo * LightSeenAlong(Scattering.Reflected(ray));
             case Lobe.Dielectric:
                 Ray through = Scattering.ThroughDielectric(ray, material, ref rng, out float crossing);
                 return material.albedo * crossing * LightSeenAlong(through);
         }
-        if (ray.backFacing && !material.twoSided) return BLACK;
+        if (ray.BackFacing && !material.TwoSided) return BLACK;
         return DirectLight(ray, material, ref rng);
     }
 

@@ -22,12 +22,12 @@ public class IterativePathTracer(Scene scene) : Kernel(scene)
         for (int depth = 0; depth < PathTracer.MaxDepth; depth++)
         {
             Scene.Intersect(ref ray);
-            if (!ray.Hit) return radiance + throughput * Scene.environment;
+            if (!ray.Hit) return radiance + throughput * Scene.Environment;
             Material material = Scene.GetMaterial(ray);
             if (material.isLight)
             {
                 radiance += throughput * Scene.Emittance(ray);
-                if (!material.reflects) return radiance;
+                if (!material.Reflects) return radiance;
             }
             if (Scene.MaxDepth >= 0 && depth + 2 > Scene.MaxDepth) return radiance;
             float survival = MathF.Min(1f, MaxComponent(material.albedo));
@@ -36,7 +36,7 @@ public class IterativePathTracer(Scene scene) : Kernel(scene)
             switch (material.ChooseLobe(rng.RandomFloat()))
             {
                 case Lobe.Mirror:
-                    if (ray.backFacing && !material.twoSided) return radiance;
+                    if (ray.BackFacing && !material.TwoSided) return radiance;
                     ray = Scattering.Reflected(ray);
                     continue;
                 case Lobe.Dielectric:
@@ -44,7 +44,7 @@ public class IterativePathTracer(Scene scene) : Kernel(scene)
                     throughput *= crossing;
                     continue;
             }
-            if (ray.backFacing && !material.twoSided) return radiance;
+            if (ray.BackFacing && !material.TwoSided) return radiance;
             Vector3 R = DiffuseReflection(ray.N, ref rng);
             // BRDF (albedo / pi) times cos_i over the density 1 / (2 pi); the albedo is already in the throughput.
             throughput *= 2.0f * Vector3.Dot(ray.N, R);

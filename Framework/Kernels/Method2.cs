@@ -51,6 +51,6 @@ public class Method2(Scene scene) : DirectLightKernel(scene)
         Vector3 I = ray.I;
         Ray toSky = new Ray(I + R * EpsilonAt(I), R);
         if (Scene.IsOccluded(toSky)) return BLACK;
-        return 2.0f * PI * material.diffuse * INVPI * Scene.environment * Vector3.Dot(R, ray.N);
+        return 2.0f * PI * material.diffuse * INVPI * Scene.Environment * Vector3.Dot(R, ray.N);
     }
 }

@@ -31,18 +31,18 @@ public class NextEventPathTracer(Scene scene) : Kernel(scene)
         for (int depth = 0; depth < PathTracer.MaxDepth; depth++)
         {
             Scene.Intersect(ref ray);
-            if (!ray.Hit) return radiance + throughput * Scene.environment;
+            if (!ray.Hit) return radiance + throughput * Scene.Environment;
             Material material = Scene.GetMaterial(ray);
             if (material.isLight)
             {
                 radiance += throughput * Scene.Emittance(ray) * BounceWeight(bouncePdf, Scene.LightPdf(ray));
-                if (!material.reflects) return radiance;
+                if (!material.Reflects) return radiance;
             }
             if (Scene.MaxDepth >= 0 && depth + 2 > Scene.MaxDepth) return radiance;
             Lobe lobe = material.ChooseLobe(rng.RandomFloat());
             if (lobe == Lobe.Diffuse)
             {
-                if (ray.backFacing && !material.twoSided) return radiance;
+                if (ray.BackFacing && !material.TwoSided) return radiance;
                 // next event estimation: the light this vertex gets straight from a light, before the path goes on
                 if (Scene.lightCount > 0) radiance += throughput * LightSampled(ray, material, ref rng);
             }
@@ -52,7 +52,7 @@ public class NextEventPathTracer(Scene scene) : Kernel(scene)
             switch (lobe)
             {
                 case Lobe.Mirror:
-                    if (ray.backFacing && !material.twoSided) return radiance;
+                    if (ray.BackFacing && !material.TwoSided) return radiance;
                     ray = Scattering.Reflected(ray);
                     bouncePdf = 0;
                     continue;

@@ -41,12 +41,12 @@ public class PathTracer(Scene scene) : Kernel(scene)
         // trace ray
         Scene.Intersect(ref ray);
         // terminate if ray left the scene
-        if (!ray.Hit) return Scene.environment;
+        if (!ray.Hit) return Scene.Environment;
         Material material = Scene.GetMaterial(ray);
         // terminate if we hit a light source
         if (material.isLight)
         {
-            if (!material.reflects) return Scene.Emittance(ray);
+            if (!material.Reflects) return Scene.Emittance(ray);
             // a light that also reflects (a scene file's light with a bsdf, as Mitsuba has them) adds what it emits
             return Scene.Emittance(ray) + Scatter(ref ray, material, ref rng, depth);
         }
@@ -68,7 +68,7 @@ public class PathTracer(Scene scene) : Kernel(scene)
         switch (material.ChooseLobe(rng.RandomFloat()))
         {
             case Lobe.Mirror:
-                if (ray.backFacing && !material.twoSided) return BLACK;
+                if (ray.BackFacing && !material.TwoSided) return BLACK;
                 // continue in fixed direction
                 Ray reflected = Scattering.Reflected(ray);
                 return material.albedo / survival * Sample(ref reflected, ref rng, depth + 1);
@@ -76,7 +76,7 @@ public class PathTracer(Scene scene) : Kernel(scene)
                 Ray through = Scattering.ThroughDielectric(ray, material, ref rng, out float crossing);
                 return material.albedo * (crossing / survival) * Sample(ref through, ref rng, depth + 1);
         }
-        if (ray.backFacing && !material.twoSided) return BLACK;
+        if (ray.BackFacing && !material.TwoSided) return BLACK;
         // continue in random direction
         Vector3 I = ray.I;
         Vector3 R = DiffuseReflection(ray.N, ref rng);

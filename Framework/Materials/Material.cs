@@ -5,8 +5,8 @@ namespace PathTracing;
 /// <summary>
 /// A surface's material, with the members the slides read: <c>albedo</c> (also <c>diffuse</c>),
 /// <c>emittance</c>, <c>isLight</c>, <c>isMirror</c>. As in the lecturer's template, one random number
-/// picks what a surface does at each hit: a mirror reflection with probability <see cref="reflectivity"/>,
-/// a dielectric interaction with probability <see cref="refractivity"/>, and diffuse reflection otherwise
+/// picks what a surface does at each hit: a mirror reflection with probability <see cref="Reflectivity"/>,
+/// a dielectric interaction with probability <see cref="Refractivity"/>, and diffuse reflection otherwise
 /// (slide 37: "what happens if a material is only half reflective?").
 /// </summary>
 public sealed class Material
@@ -16,20 +16,20 @@ public sealed class Material
     /// <summary>Radiance emitted from the front side; non-zero makes the surface a light.</summary>
     public Vector3 emittance { get; init; }
     /// <summary>Probability that a hit reflects as a perfect mirror, in [0, 1].</summary>
-    public float reflectivity { get; init; }
+    public float Reflectivity { get; init; }
     /// <summary>Probability that a hit reflects or refracts as a smooth dielectric, in [0, 1 - reflectivity].</summary>
-    public float refractivity { get; init; }
+    public float Refractivity { get; init; }
     /// <summary>Index of refraction inside the dielectric relative to outside (int_ior / ext_ior).</summary>
-    public float ior { get; init; } = 1.5f;
+    public float Ior { get; init; } = 1.5f;
     /// <summary>When false, the back of the surface reflects nothing (Mitsuba's one-sided BSDFs).</summary>
-    public bool twoSided { get; init; } = true;
+    public bool TwoSided { get; init; } = true;
     /// <summary>A name for the window's readout and for error messages.</summary>
     public string Name { get; init; } = "material";
     /// <summary>
     /// What the surface's back is made of where it is not this (Mitsuba's <c>twosided</c> with two BSDFs, front and back):
     /// <see cref="Scene.GetMaterial(in Ray)"/> gives it for a ray that meets the back. Null: this material on both sides.
     /// </summary>
-    public Material? back { get; init; }
+    public Material? Back { get; init; }
 
     /// <summary>The diffuse colour under the name slide 21 uses (<c>material.diffuse * INVPI</c>).</summary>
     public Vector3 diffuse => albedo;
@@ -39,31 +39,31 @@ public sealed class Material
     /// True when the surface reflects or transmits some light. A light made by <see cref="Light"/> reflects nothing
     /// (the slides' lights end the path); one from a scene file with a bsdf reflects as that bsdf does, as in Mitsuba.
     /// </summary>
-    public bool reflects => albedo != Vector3.Zero;
+    public bool Reflects => albedo != Vector3.Zero;
     /// <summary>True for a pure mirror (slide 37: <c>material.isMirror</c>).</summary>
-    public bool isMirror => reflectivity >= 1f;
+    public bool isMirror => Reflectivity >= 1f;
     /// <summary>The probability of diffuse reflection: what is left after mirror and dielectric.</summary>
-    public float diffuseProbability => MathF.Max(0f, 1f - reflectivity - refractivity);
+    public float DiffuseProbability => MathF.Max(0f, 1f - Reflectivity - Refractivity);
 
     /// <summary>Picks what the surface does for one uniform random number <paramref name="r"/> in [0, 1).</summary>
     [System.Runtime.CompilerServices.MethodImpl(System.Runtime.CompilerServices.MethodImplOptions.AggressiveInlining)]
     public Lobe ChooseLobe(float r)
     {
-        if (r < reflectivity) return Lobe.Mirror;
-        if (r < reflectivity + refractivity) return Lobe.Dielectric;
+        if (r < Reflectivity) return Lobe.Mirror;
+        if (r < Reflectivity + Refractivity) return Lobe.Dielectric;
         return Lobe.Diffuse;
     }
 
     /// <summary>A copy with the given properties changed (a scene file's two-sided wrapper, a light with a bsdf).</summary>
     public Material With(Vector3? emittance = null, bool? twoSided = null, string? name = null, Material? back = null) => new()
     {
-        back = back ?? this.back,
+        Back = back ?? this.Back,
         albedo = albedo,
         emittance = emittance ?? this.emittance,
-        reflectivity = reflectivity,
-        refractivity = refractivity,
-        ior = ior,
-        twoSided = twoSided ?? this.twoSided,
+        Reflectivity = Reflectivity,
+        Refractivity = Refractivity,
+        Ior = Ior,
+        TwoSided = twoSided ?? this.TwoSided,
         Name = name ?? Name,
     };
 
@@ -72,15 +72,15 @@ public sealed class Material
     public static Material Light(Vector3 emittance, string name = "light") => new() { emittance = emittance, Name = name };
 
     /// <summary>A mirror reflecting <paramref name="tint"/> of the light (white: a perfect mirror; red: slide 37's red mirror).</summary>
-    public static Material Mirror(Vector3 tint, string name = "mirror") => new() { albedo = tint, reflectivity = 1f, Name = name };
+    public static Material Mirror(Vector3 tint, string name = "mirror") => new() { albedo = tint, Reflectivity = 1f, Name = name };
 
     /// <summary>A surface that is a mirror with probability <paramref name="reflectivity"/> and diffuse otherwise.</summary>
     public static Material PartialMirror(Vector3 albedo, float reflectivity, string name = "partial mirror") =>
-        new() { albedo = albedo, reflectivity = reflectivity, Name = name };
+        new() { albedo = albedo, Reflectivity = reflectivity, Name = name };
 
     /// <summary>Glass (or water, diamond) of the given index of refraction (slide 38): clear, or with <paramref name="tint"/> weighting what it reflects and refracts alike.</summary>
     public static Material Glass(float ior = 1.5f, string name = "glass", Vector3? tint = null) =>
-        new() { albedo = tint ?? Vector3.One, refractivity = 1f, ior = ior, Name = name };
+        new() { albedo = tint ?? Vector3.One, Refractivity = 1f, Ior = ior, Name = name };
 
     /// <summary>Checks the values, so a wrong scene fails when built rather than rendering a wrong picture.</summary>
     public void Validate()
@@ -89,16 +89,16 @@ public sealed class Material
             throw new ArgumentException($"material '{Name}': albedo {albedo} must be finite and not negative");
         if (!IsFinite(emittance) || emittance.X < 0 || emittance.Y < 0 || emittance.Z < 0)
             throw new ArgumentException($"material '{Name}': emittance {emittance} must be finite and not negative");
-        if (!(reflectivity >= 0 && refractivity >= 0 && reflectivity + refractivity <= 1.0001f))
-            throw new ArgumentException($"material '{Name}': reflectivity {reflectivity} and refractivity {refractivity} must be probabilities adding up to at most 1");
-        if (!(ior > 0) || !float.IsFinite(ior))
-            throw new ArgumentException($"material '{Name}': index of refraction {ior} must be positive");
-        if (back is not null)
+        if (!(Reflectivity >= 0 && Refractivity >= 0 && Reflectivity + Refractivity <= 1.0001f))
+            throw new ArgumentException($"material '{Name}': reflectivity {Reflectivity} and refractivity {Refractivity} must be probabilities adding up to at most 1");
+        if (!(Ior > 0) || !float.IsFinite(Ior))
+            throw new ArgumentException($"material '{Name}': index of refraction {Ior} must be positive");
+        if (Back is not null)
         {
-            back.Validate();
-            if (back.isLight) throw new ArgumentException($"material '{Name}': its back '{back.Name}' cannot emit (a light emits from its front)");
-            if (back.back is not null) throw new ArgumentException($"material '{Name}': its back '{back.Name}' has a back of its own");
-            if (!back.twoSided) throw new ArgumentException($"material '{Name}': its back '{back.Name}' must be two-sided (it is met from behind)");
+            Back.Validate();
+            if (Back.isLight) throw new ArgumentException($"material '{Name}': its back '{Back.Name}' cannot emit (a light emits from its front)");
+            if (Back.Back is not null) throw new ArgumentException($"material '{Name}': its back '{Back.Name}' has a back of its own");
+            if (!Back.TwoSided) throw new ArgumentException($"material '{Name}': its back '{Back.Name}' must be two-sided (it is met from behind)");
         }
     }
 

@@ -30,8 +30,8 @@ public static class Scattering
     /// </remarks>
     public static Ray ThroughDielectric(in Ray hit, Material material, ref Rng rng, out float weight)
     {
-        bool entering = !hit.backFacing;
-        float n1 = entering ? 1f : material.ior, n2 = entering ? material.ior : 1f;
+        bool entering = !hit.BackFacing;
+        float n1 = entering ? 1f : material.Ior, n2 = entering ? material.Ior : 1f;
         float cosI = -Vector3.Dot(hit.D, hit.N);
         float reflectance = Fresnel(cosI, n1, n2);
         Vector3 I = hit.I;

@@ -40,7 +40,7 @@ public sealed class Scene
     public string Name { get; }
     public Camera Camera { get; set; } = new(new Vector3(0, 0, 5), Vector3.Zero, Vector3.UnitY, 45);
     /// <summary>Radiance arriving from every direction that misses the scene (Mitsuba's <c>constant</c> emitter); black by default.</summary>
-    public Vector3 environment { get; set; }
+    public Vector3 Environment { get; set; }
     public int DefaultWidth { get; set; } = 640;
     public int DefaultHeight { get; set; } = 360;
     public int DefaultSamplesPerPixel { get; set; } = 64;
@@ -106,7 +106,7 @@ public sealed class Scene
     }
 
     /// <summary>True when an environment gives light to rays that leave the scene.</summary>
-    public bool HasEnvironment => environment != Vector3.Zero;
+    public bool HasEnvironment => Environment != Vector3.Zero;
 
     /// <summary>Number of primitives (triangles, quads, spheres) in the BVH.</summary>
     public int PrimitiveCount => bvh?.Primitives.Length ?? 0;
@@ -165,9 +165,9 @@ public sealed class Scene
         }
         if (bvh.Intersect(ref ray))
         {
-            ref PrimitiveInfo info = ref infos[ray.primIdx];
+            ref PrimitiveInfo info = ref infos[ray.PrimIdx];
             ray.objIdx = info.ObjIdx;
-            Vector3 geometric = GeometricNormal(ray.primIdx, ray.I);
+            Vector3 geometric = GeometricNormal(ray.PrimIdx, ray.I);
             Vector3 shading = geometric;
             // Where the corners have normals (a smooth mesh), the side that was hit is the interpolated normal's side, as
             // in Mitsuba, whose one-sided materials and lights answer by the shading frame: near a coarse mesh's outline
@@ -178,7 +178,7 @@ public sealed class Scene
         else if (planeHit >= 0)
         {
             ray.objIdx = planes[planeHit].objIdx;
-            ray.primIdx = -1;
+            ray.PrimIdx = -1;
             SetNormal(ref ray, planes[planeHit].N);
         }
     }
@@ -206,8 +206,8 @@ public sealed class Scene
     {
         // The normal the kernels see faces the ray, and backFacing says whether it had to be turned round for that.
         // Written out: Vector3.Dot compiles to dpps, whose latency is most of this method's on the machines measured.
-        ray.backFacing = shading.X * ray.D.X + shading.Y * ray.D.Y + shading.Z * ray.D.Z > 0;
-        ray.N = ray.backFacing ? -shading : shading;
+        ray.BackFacing = shading.X * ray.D.X + shading.Y * ray.D.Y + shading.Z * ray.D.Z > 0;
+        ray.N = ray.BackFacing ? -shading : shading;
     }
 
     /// <summary>True when something lies on the ray closer than <c>ray.t</c>: the shadow-ray test, which stops at the first hit.</summary>
@@ -227,14 +227,14 @@ public sealed class Scene
     private float PlaneDistance(int i, in Ray ray) =>
         -(Vector3.Dot(planes[i].N, ray.O) + planes[i].d) / Vector3.Dot(planes[i].N, ray.D);
 
-    /// <summary>The material of the object a ray hit, on the side it hit: its <see cref="Material.back"/> behind, where it has one (the ray must have hit something).</summary>
+    /// <summary>The material of the object a ray hit, on the side it hit: its <see cref="Material.Back"/> behind, where it has one (the ray must have hit something).</summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     public Material GetMaterial(in Ray ray)
     {
         // The front's material first and the back's only where there is one: then the load waits for objIdx only, not
         // also for backFacing, which waits for the normal (an index by both was 3% slower on cornell's path tracer).
         Material material = materials[ray.objIdx];
-        return material.back is not null && ray.backFacing ? material.back : material;
+        return material.Back is not null && ray.BackFacing ? material.Back : material;
     }
 
     /// <summary>The material of object <paramref name="objIdx"/>.</summary>
@@ -246,9 +246,9 @@ public sealed class Scene
     /// </summary>
     public Vector3 Emittance(in Ray ray)
     {
-        if (ray.objIdx == -1) return environment;
+        if (ray.objIdx == -1) return Environment;
         Material m = materials[ray.objIdx];
-        return m.isLight && !ray.backFacing ? m.emittance : Vector3.Zero;
+        return m.isLight && !ray.BackFacing ? m.emittance : Vector3.Zero;
     }
 
     /// <summary>
@@ -364,9 +364,9 @@ public sealed class Scene
     /// </summary>
     public float LightPdf(in Ray ray)
     {
-        if (!ray.Hit || ray.primIdx < 0 || !materials[infos[ray.primIdx].Material].isLight) return 0;
-        float cos_o = MathF.Abs(Vector3.Dot(GeometricNormal(ray.primIdx, ray.I), ray.D));
-        return LightPdf(ray.t, objectLightArea[infos[ray.primIdx].ObjIdx], cos_o);
+        if (!ray.Hit || ray.PrimIdx < 0 || !materials[infos[ray.PrimIdx].Material].isLight) return 0;
+        float cos_o = MathF.Abs(Vector3.Dot(GeometricNormal(ray.PrimIdx, ray.I), ray.D));
+        return LightPdf(ray.t, objectLightArea[infos[ray.PrimIdx].ObjIdx], cos_o);
     }
 
     /// <summary>

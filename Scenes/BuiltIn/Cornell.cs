@@ -35,5 +35,5 @@ public static class Cornell
         return scene;
     }
 
-    private static Material OneSided(Vector3 albedo, string name) => new() { albedo = albedo, twoSided = false, Name = name };
+    private static Material OneSided(Vector3 albedo, string name) => new() { albedo = albedo, TwoSided = false, Name = name };
 }

@@ -16,13 +16,13 @@ public static class Furnace
         var scene = new Scene("furnace")
         {
             Camera = new Camera(new Vector3(0, 0, 5), Vector3.Zero, Vector3.UnitY, 30, FovAxis.X),
-            environment = Vector3.One,
+            Environment = Vector3.One,
             DefaultWidth = 64,
             DefaultHeight = 64,
             DefaultSamplesPerPixel = 64,
             DefaultKernel = "pathtracer",
         };
-        scene.Add(new Sphere(Vector3.Zero, 1), new Material { albedo = new Vector3(Albedo), twoSided = false, Name = "grey" }, "sphere");
+        scene.Add(new Sphere(Vector3.Zero, 1), new Material { albedo = new Vector3(Albedo), TwoSided = false, Name = "grey" }, "sphere");
         return scene;
     }
 }

@@ -426,7 +426,7 @@ public static class MitsubaLoader
                 case "diffuse":
                     plugin.CheckChildren();
                     // Mitsuba's diffuse is one-sided: its back reflects nothing. Default reflectance 0.5.
-                    material = new Material { albedo = plugin.Color("reflectance", new Vector3(0.5f)), twoSided = false, Name = name };
+                    material = new Material { albedo = plugin.Color("reflectance", new Vector3(0.5f)), TwoSided = false, Name = name };
                     break;
                 case "conductor":
                     plugin.CheckChildren();
@@ -437,7 +437,7 @@ public static class MitsubaLoader
                     foreach (string part in (string[])["eta", "k"])
                         if (plugin.Has(part))
                             throw context.Error(plugin.At(part), $"a conductor's {part} is not supported (a Fresnel conductor); material \"none\" with specular_reflectance gives a tinted mirror");
-                    material = new Material { albedo = plugin.Color("specular_reflectance", Vector3.One), reflectivity = 1, twoSided = false, Name = name };
+                    material = new Material { albedo = plugin.Color("specular_reflectance", Vector3.One), Reflectivity = 1, TwoSided = false, Name = name };
                     break;
                 case "dielectric":
                     plugin.CheckChildren();
@@ -460,7 +460,7 @@ public static class MitsubaLoader
                     // of the glass would be its outside: not how glass is drawn here, so refused as well.
                     bool allowTransmission = plugin.Boolean("allow_transmission", false);
                     for (int side = 0; side < nested.Count; side++)
-                        if (Material(nested[side].Target).refractivity > 0)
+                        if (Material(nested[side].Target).Refractivity > 0)
                             throw context.Error(nested[side].At, allowTransmission
                                 ? "a dielectric in a twosided with allow_transmission is not supported (both sides of the glass would be its outside)"
                                 : "a twosided cannot wrap a dielectric (Mitsuba: only materials without a transmission component can be nested)");
@@ -468,7 +468,7 @@ public static class MitsubaLoader
                     {
                         // As Mitsuba's twosided: the second is the back, which meets a ray there as if it were its front.
                         Material back = Material(nested[1].Target);
-                        if (back.back is not null) throw context.Error(nested[1].Target, "the back of a twosided cannot be a twosided with two sides itself");
+                        if (back.Back is not null) throw context.Error(nested[1].Target, "the back of a twosided cannot be a twosided with two sides itself");
                         material = material.With(back: back.With(twoSided: true));
                     }
                     break;
@@ -578,7 +578,7 @@ public static class MitsubaLoader
             else
             {
                 // Mitsuba gives a shape without a BSDF a diffuse one of reflectance 0.5.
-                material = bsdf ?? new Material { albedo = new Vector3(0.5f), twoSided = false, Name = "default diffuse" };
+                material = bsdf ?? new Material { albedo = new Vector3(0.5f), TwoSided = false, Name = "default diffuse" };
             }
             plugin.WarnUnused();
             try
@@ -637,7 +637,7 @@ public static class MitsubaLoader
             if (environment is not null)
                 throw context.Error(element, $"a second environment emitter (the first is on {context.Where(environment, element)}); a scene has one");
             environment = element;
-            scene.environment = radiance;
+            scene.Environment = radiance;
             plugin.WarnUnused();
         }
 

@@ -54,21 +54,21 @@ public class TraversalTests
             Ray expected = ray;
             BruteForceNearest(bvh.Primitives, ref expected);
             bool hit = bvh.Intersect(ref ray);
-            Assert.True(hit == (expected.primIdx >= 0), $"seed {seed} ray {r}: BVH hit {hit}, brute force hit {expected.primIdx >= 0}");
+            Assert.True(hit == (expected.PrimIdx >= 0), $"seed {seed} ray {r}: BVH hit {hit}, brute force hit {expected.PrimIdx >= 0}");
             if (!hit) continue;
             hits++;
             Assert.True(MathF.Abs(ray.t - expected.t) <= RelativeTolerance * expected.t,
-                $"seed {seed} ray {r}: BVH t {ray.t} (primitive {ray.primIdx}), brute force t {expected.t} (primitive {expected.primIdx})");
-            if (ray.primIdx != expected.primIdx)
+                $"seed {seed} ray {r}: BVH t {ray.t} (primitive {ray.PrimIdx}), brute force t {expected.t} (primitive {expected.PrimIdx})");
+            if (ray.PrimIdx != expected.PrimIdx)
             {
                 // A tie: the primitive the BVH reports must itself be hit at that distance.
-                float t = bvh.Primitives[ray.primIdx].Intersect(in ray.O, in ray.D, Ray.NoLimit, out _, out _);
+                float t = bvh.Primitives[ray.PrimIdx].Intersect(in ray.O, in ray.D, Ray.NoLimit, out _, out _);
                 Assert.True(MathF.Abs(t - expected.t) <= RelativeTolerance * expected.t,
-                    $"seed {seed} ray {r}: BVH reports primitive {ray.primIdx} at {ray.t}, but it is hit at {t}; brute force {expected.primIdx} at {expected.t}");
+                    $"seed {seed} ray {r}: BVH reports primitive {ray.PrimIdx} at {ray.t}, but it is hit at {t}; brute force {expected.PrimIdx} at {expected.t}");
             }
             else
             {
-                Primitive p = bvh.Primitives[ray.primIdx];
+                Primitive p = bvh.Primitives[ray.PrimIdx];
                 p.Intersect(in ray.O, in ray.D, Ray.NoLimit, out float u, out float v);
                 Assert.True(MathF.Abs(ray.u - u) <= 1e-4f && MathF.Abs(ray.v - v) <= 1e-4f,
                     $"seed {seed} ray {r}: BVH u, v ({ray.u}, {ray.v}), the primitive's ({u}, {v})");
@@ -94,7 +94,7 @@ public class TraversalTests
             ray.t = r % 7 == 0 ? Ray.NoLimit : 2f * rng.RandomFloat() * rng.RandomFloat();
             Ray nearest = ray;
             BruteForceNearest(bvh.Primitives, ref nearest);
-            bool expected = nearest.primIdx >= 0;
+            bool expected = nearest.PrimIdx >= 0;
             // Exactly at the limit, either answer is right.
             if (expected && nearest.t > ray.t * (1 - RelativeTolerance)) continue;
             Assert.True(bvh.IsOccluded(ray.O, ray.D, ray.t) == expected,
@@ -161,9 +161,9 @@ public class TraversalTests
         {
             Ray ray = RandomRay(ref rng, r), expected = ray;
             BruteForceNearest(bvh.Primitives, ref expected);
-            Assert.Equal(expected.primIdx >= 0, bvh.Intersect(ref ray));
-            Assert.Equal(expected.primIdx >= 0, bvh.IsOccluded(ray.O, ray.D, Ray.NoLimit));
-            if (expected.primIdx < 0) continue;
+            Assert.Equal(expected.PrimIdx >= 0, bvh.Intersect(ref ray));
+            Assert.Equal(expected.PrimIdx >= 0, bvh.IsOccluded(ray.O, ray.D, Ray.NoLimit));
+            if (expected.PrimIdx < 0) continue;
             hits++;
             Assert.True(MathF.Abs(ray.t - expected.t) <= RelativeTolerance * expected.t, $"ray {r}: BVH t {ray.t}, brute force t {expected.t}");
         }
@@ -202,8 +202,8 @@ public class TraversalTests
             var ray = new Ray(o, Vector3.Normalize(d));
             Ray expected = ray;
             BruteForceNearest(bvh.Primitives, ref expected);
-            Assert.True(bvh.Intersect(ref ray) == (expected.primIdx >= 0), $"ray {r} ({ray.O} -> {ray.D}): hit differs from brute force");
-            if (expected.primIdx < 0) continue;
+            Assert.True(bvh.Intersect(ref ray) == (expected.PrimIdx >= 0), $"ray {r} ({ray.O} -> {ray.D}): hit differs from brute force");
+            if (expected.PrimIdx < 0) continue;
             hits++;
             Assert.True(MathF.Abs(ray.t - expected.t) <= RelativeTolerance * expected.t, $"ray {r} ({ray.O} -> {ray.D}): BVH t {ray.t}, brute force t {expected.t}");
             Assert.True(bvh.IsOccluded(ray.O, ray.D, Ray.NoLimit), $"ray {r}: hit but not occluded");
@@ -256,7 +256,7 @@ public class TraversalTests
             var ray = new Ray(from, Vector3.Normalize(target - from));
             Ray expected = ray;
             BruteForceNearest(bvh.Primitives, ref expected);
-            bool found = expected.primIdx >= 0;
+            bool found = expected.PrimIdx >= 0;
             if (found) hits++;
             Assert.True(bvh.Intersect(ref ray) == found, $"ray {r} ({ray.O} -> {ray.D}): BVH hit {!found}, brute force {found} at {expected.t}");
             Assert.True(bvh.IsOccluded(ray.O, ray.D, Ray.NoLimit) == found, $"ray {r}: IsOccluded {!found}, brute force {found}");
@@ -433,16 +433,16 @@ public class TraversalTests
         {
             Ray ray = traced, expected = traced;
             BruteForceNearest(bvh.Primitives, ref expected);
-            bool found = expected.primIdx >= 0;
+            bool found = expected.PrimIdx >= 0;
             Assert.True(bvh.Intersect(ref ray) == found, $"{what} ray {r}: BVH hit {!found}, brute force {found} (at {expected.t})");
             Assert.True(bvh.IsOccluded(traced.O, traced.D, traced.t) == found, $"{what} ray {r}: occluded within {traced.t}: BVH {!found}, brute force {found}");
             r++;
             if (!found) continue;
             hits++;
-            Assert.True(ray.t == expected.t, $"{what} ray {r - 1}: BVH t {ray.t} (primitive {ray.primIdx}), brute force t {expected.t} (primitive {expected.primIdx})");
-            float t = bvh.Primitives[ray.primIdx].Intersect(in ray.O, in ray.D, Ray.NoLimit, out float u, out float v);
+            Assert.True(ray.t == expected.t, $"{what} ray {r - 1}: BVH t {ray.t} (primitive {ray.PrimIdx}), brute force t {expected.t} (primitive {expected.PrimIdx})");
+            float t = bvh.Primitives[ray.PrimIdx].Intersect(in ray.O, in ray.D, Ray.NoLimit, out float u, out float v);
             Assert.True(t == ray.t && u == ray.u && v == ray.v,
-                $"{what} ray {r - 1}: BVH reports primitive {ray.primIdx} at {ray.t} ({ray.u}, {ray.v}), which is hit at {t} ({u}, {v})");
+                $"{what} ray {r - 1}: BVH reports primitive {ray.PrimIdx} at {ray.t} ({ray.u}, {ray.v}), which is hit at {t} ({u}, {v})");
         }
         return hits;
     }
@@ -544,7 +544,7 @@ public class TraversalTests
             if (t < ray.t)
             {
                 ray.t = t;
-                ray.primIdx = i;
+                ray.PrimIdx = i;
                 ray.u = u;
                 ray.v = v;
             }

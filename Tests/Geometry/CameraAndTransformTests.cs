@@ -97,10 +97,10 @@ public class CameraAndTransformTests
             var ray = new Ray(center + 5 * d, -d);
             scene.Intersect(ref ray);
             Assert.True(ray.Hit);
-            Assert.False(ray.backFacing, "seen from outside, the front of a face");
+            Assert.False(ray.BackFacing, "seen from outside, the front of a face");
             var inside = new Ray(center, d);
             scene.Intersect(ref inside);
-            Assert.True(inside.backFacing, "seen from inside, the back of a face");
+            Assert.True(inside.BackFacing, "seen from inside, the back of a face");
             Assert.InRange(inside.t, 0.5f - 1e-4f, 0.5f * MathF.Sqrt(3) + 1e-4f);
         }
     }

@@ -22,7 +22,7 @@ public class SceneTests
         Assert.Equal(sphere, ray.objIdx);
         Assert.Equal(4f, ray.t, 4);
         Assert.Equal(Vector3.UnitZ, ray.N);
-        Assert.False(ray.backFacing);
+        Assert.False(ray.BackFacing);
     }
 
     [Fact]
@@ -45,7 +45,7 @@ public class SceneTests
         Scene scene = SphereAndLight(out _, out _);
         var ray = new Ray(new Vector3(0, 0, -5), Vector3.UnitX);
         scene.Intersect(ref ray);
-        Assert.True(ray.backFacing);
+        Assert.True(ray.BackFacing);
         Assert.Equal(-Vector3.UnitX, ray.N);
         Assert.Equal(1f, ray.t, 5);
     }
@@ -68,7 +68,7 @@ public class SceneTests
             var ray = new Ray(origin, Vector3.Normalize(-origin));
             scene.Intersect(ref ray);
             Assert.Equal(light, ray.objIdx);
-            Assert.Equal(back, ray.backFacing);
+            Assert.Equal(back, ray.BackFacing);
             Assert.True(Vector3.Distance(back ? -n : n, ray.N) < 1e-5f, $"N {ray.N} is the interpolated normal, turned to face the ray");
             Assert.Equal(back ? Vector3.Zero : new Vector3(3), scene.Emittance(ray));
         }
@@ -84,10 +84,10 @@ public class SceneTests
         scene.Intersect(ref down);
         Assert.Equal(floor, down.objIdx);
         Assert.Equal(3f, down.t, 5);
-        Assert.False(down.backFacing);
+        Assert.False(down.BackFacing);
         var up = new Ray(new Vector3(0, -4, 0), Vector3.UnitY);
         scene.Intersect(ref up);
-        Assert.True(up.backFacing);
+        Assert.True(up.BackFacing);
         Assert.Equal(3f, up.t, 5);
         var parallel = new Ray(new Vector3(0, 2, 0), Vector3.UnitX);
         scene.Intersect(ref parallel);
@@ -198,7 +198,7 @@ public class SceneTests
     {
         var scene = new Scene("bad");
         Assert.Throws<ArgumentException>(() => scene.Add(new Sphere(Vector3.Zero, 1), new Material { albedo = new Vector3(float.NaN) }));
-        Assert.Throws<ArgumentException>(() => scene.Add(new Sphere(Vector3.Zero, 1), new Material { reflectivity = 0.7f, refractivity = 0.7f }));
+        Assert.Throws<ArgumentException>(() => scene.Add(new Sphere(Vector3.Zero, 1), new Material { Reflectivity = 0.7f, Refractivity = 0.7f }));
         scene.Add(new Sphere(Vector3.Zero, -1), Material.Diffuse(Vector3.One));
         Assert.Throws<ArgumentException>(() => scene.Prepare());
     }

@@ -49,7 +49,7 @@ internal sealed class PathTracerWithoutCosine(Scene scene) : Kernel(scene)
         for (int depth = 0; depth < 64; depth++)
         {
             Scene.Intersect(ref ray);
-            if (!ray.Hit) return throughput * Scene.environment;
+            if (!ray.Hit) return throughput * Scene.Environment;
             Material material = Scene.GetMaterial(ray);
             if (material.isLight) return throughput * Scene.Emittance(ray);
             float survival = MathF.Min(1f, MaxComponent(material.albedo));

@@ -29,7 +29,7 @@ public class GlassPaneTests
         {
             // A ray arriving at the surface from the side N faces (entering), or from behind it (leaving: N turned towards the ray, backFacing).
             Vector3 D = -DiffuseReflection(N, ref rng);
-            var hit = new Ray(-D, D) { t = 1, N = N, backFacing = fromInside };
+            var hit = new Ray(-D, D) { t = 1, N = N, BackFacing = fromInside };
             Ray next = Scattering.ThroughDielectric(hit, glass, ref rng, out float weight);
             if (Vector3.Dot(next.D, N) < 0)
             {
@@ -63,7 +63,7 @@ public class GlassPaneTests
         var scene = new Scene("open glass pane")
         {
             Camera = new Camera(new Vector3(0, 0, 5), Vector3.Zero, Vector3.UnitY, 2, FovAxis.X),
-            environment = Vector3.One,
+            Environment = Vector3.One,
         };
         scene.Add(new Rectangle(new Vector3(-10, -10, 0), new Vector3(20, 0, 0), new Vector3(0, 20, 0)), Material.Glass(Ior), "pane");
         const int Size = 16, Spp = 64;

@@ -74,7 +74,7 @@ public class NextEventTests(ITestOutputHelper output)
         {
             var ray = new Ray(x, RTTools.UniformSphere(ref rng));
             scene.Intersect(ref ray);
-            if (ray.Hit && scene.GetMaterial(ray).isLight && !ray.backFacing) hits++;
+            if (ray.Hit && scene.GetMaterial(ray).isLight && !ray.BackFacing) hits++;
         }
         double share = (double)hits / n;
         double byDirections = 4 * Math.PI * share, directionsError = 4 * Math.PI * Math.Sqrt(share * (1 - share) / n);
@@ -153,7 +153,7 @@ public class NextEventTests(ITestOutputHelper output)
                 // a light facing down over a one-sided square whose front faces down too: the camera and the light see its back
                 scene.Add(new Rectangle(new Vector3(-0.6f, 1.2f, -0.6f), new Vector3(1.2f, 0, 0), new Vector3(0, 0, 1.2f)), Material.Light(new Vector3(3)));
                 scene.Add(new Rectangle(new Vector3(-0.5f, 0.5f, -0.5f), new Vector3(1, 0, 0), new Vector3(0, 0, 1)),
-                    new Material { albedo = new Vector3(0.8f), twoSided = false, Name = "one-sided" });
+                    new Material { albedo = new Vector3(0.8f), TwoSided = false, Name = "one-sided" });
                 break;
             case "smooth":
                 // a square facing down (both triangles wound so), its corner normals leaning towards +x, and a wall on +x facing -x
@@ -163,14 +163,14 @@ public class NextEventTests(ITestOutputHelper output)
                 scene.Add(new Rectangle(new Vector3(1, 0, -2), new Vector3(0, 0, 4), new Vector3(0, 2, 0)), Material.Diffuse(new Vector3(0.7f)));
                 break;
             case "sliver":
-                scene.environment = new Vector3(0.5f);
+                scene.Environment = new Vector3(0.5f);
                 // facing down: a square off the middle, and a sliver at the middle, where coordinates that small are exact
                 Vector3[] beside = [new(0.2f, 1, -0.4f), new(1, 1, -0.4f), new(1, 1, 0.4f), new(0.2f, 1, 0.4f)];
                 scene.Add(new Mesh(beside, [0, 1, 2, 0, 2, 3]), Material.Light(new Vector3(4)));
                 scene.Add(new Mesh([new(0, 1, 0), new(1.5e-10f, 1, 0), new(0, 1, 1.5e-10f)], [0, 1, 2]), Material.Light(new Vector3(4)));
                 break;
             default:
-                scene.environment = new Vector3(0.2f);
+                scene.Environment = new Vector3(0.2f);
                 // facing down (Cross(x, z) = -y), a third of a unit above the floor
                 scene.Add(new Rectangle(new Vector3(-1.6f, 0.3f, -0.2f), new Vector3(1.4f, 0, 0), new Vector3(0, 0, 1.4f)), Material.Light(new Vector3(1, 1, 1.5f)));
                 scene.Add(new Sphere(new Vector3(0.9f, 0.6f, 0.4f), 0.08f), Material.Light(new Vector3(40, 30, 20)));

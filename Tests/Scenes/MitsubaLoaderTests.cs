@@ -423,7 +423,7 @@ public sealed class MitsubaLoaderTests : IDisposable
         // fov_axis and medium names in any case; the whole table of media.
         Scene upper = Load("""<sensor type="perspective"><float name="fov" value="40"/><string name="fov_axis" value="Y"/></sensor>""");
         Assert.Equal(FovAxis.Y, upper.Camera.Axis);
-        float Ior(string medium) => Only(Load($"""<shape type="sphere"><bsdf type="dielectric"><string name="int_ior" value="{medium}"/></bsdf></shape>""")).Material.ior;
+        float Ior(string medium) => Only(Load($"""<shape type="sphere"><bsdf type="dielectric"><string name="int_ior" value="{medium}"/></bsdf></shape>""")).Material.Ior;
         Assert.Equal(1.5046f / 1.000277f, Ior("BK7"), 1e-6f);
         Assert.Equal(1.470f / 1.000277f, Ior("pyrex"), 1e-6f);
         Assert.Equal(1.458f / 1.000277f, Ior("Fused Quartz"), 1e-6f);
@@ -433,7 +433,7 @@ public sealed class MitsubaLoaderTests : IDisposable
         Assert.Equal(Vector3.One, Only(Load("""<shape type="sphere"><bsdf type="diffuse"><integer name="reflectance" value="1"/></bsdf></shape>""")).Material.albedo);
         Vector3 pink = new(1.204794f, 0.948291f, 0.908916f);
         Near(5 * pink, Only(Load("""<shape type="sphere"><emitter type="area"><spectrum name="radiance" value="5"/></emitter></shape>""")).Material.emittance, 1e-5f);
-        Near(2 * pink, Load("""<emitter type="constant"><spectrum name="radiance" value="2"/></emitter>""").environment, 1e-5f);
+        Near(2 * pink, Load("""<emitter type="constant"><spectrum name="radiance" value="2"/></emitter>""").Environment, 1e-5f);
         Near(new Vector3(5), Only(Load("""<shape type="sphere"><emitter type="area"><rgb name="radiance" value="5"/></emitter></shape>""")).Material.emittance);
         // A sensor without a film or a sampler has Mitsuba's: 768 x 576, 4 samples per pixel.
         Scene bare = Load("""<sensor type="perspective"><float name="fov" value="40"/></sensor>""");
@@ -459,14 +459,14 @@ public sealed class MitsubaLoaderTests : IDisposable
             """);
         Material[] m = scene.Objects.Select(o => o.Material).ToArray();
         Assert.Equal(new Vector3(0.1f, 0.2f, 0.3f), m[0].albedo);
-        Assert.False(m[0].twoSided);
+        Assert.False(m[0].TwoSided);
         Assert.Equal(new Vector3(0.5f), m[1].albedo);
         Assert.True(m[2].isMirror);
-        Assert.False(m[2].twoSided);
+        Assert.False(m[2].TwoSided);
         Assert.Equal(new Vector3(0.9f, 0.3f, 0.3f), m[2].albedo);
-        Assert.Equal(1f, m[3].refractivity);
-        Assert.Equal(1.2f, m[3].ior, 1e-6f);
-        Assert.Equal(1.333f, m[4].ior, 1e-6f);
+        Assert.Equal(1f, m[3].Refractivity);
+        Assert.Equal(1.2f, m[3].Ior, 1e-6f);
+        Assert.Equal(1.333f, m[4].Ior, 1e-6f);
         Assert.Equal(new Vector3(0.25f), m[5].albedo);
         Assert.Equal(new Vector3(0.75f), Only(Load("""<shape type="sphere"><bsdf type="diffuse"><spectrum name="reflectance" value="0.75"/></bsdf></shape>""")).Material.albedo);
         // Glass has one tint for reflection and refraction alike; a Fresnel conductor (eta, k) is not the mirror drawn here.
@@ -496,7 +496,7 @@ public sealed class MitsubaLoaderTests : IDisposable
             <shape type="sphere"><ref id="both"/></shape>
             <shape type="cube"><ref name="bsdf" id="both"/></shape>
             """);
-        Assert.True(scene.Objects[0].Material.twoSided);
+        Assert.True(scene.Objects[0].Material.TwoSided);
         Assert.Equal(new Vector3(0.2f, 0.4f, 0.8f), scene.Objects[0].Material.albedo);
         Assert.Same(scene.Objects[0].Material, scene.Objects[1].Material);
         Fails("""<bsdf type="twosided" id="loop"><ref id="loop"/></bsdf>""", 2, "contains itself");
@@ -525,7 +525,7 @@ public sealed class MitsubaLoaderTests : IDisposable
         foreach ((float z, float albedo) in new[] { (5f, 0.8f), (-5f, 0.2f) })
         {
             Scene scene = Seen(z);
-            Assert.Equal((0.8f, 0.2f), (scene.Objects[0].Material.albedo.X, scene.Objects[0].Material.back!.albedo.X));
+            Assert.Equal((0.8f, 0.2f), (scene.Objects[0].Material.albedo.X, scene.Objects[0].Material.Back!.albedo.X));
             foreach (string kernel in new[] { "pathtracer", "method2" })
             {
                 Accumulator image = FrameRenderer.Render(KernelRegistry.Create(kernel, scene), scene.Camera, 8, 8, 256, seed: 2);
@@ -534,7 +534,7 @@ public sealed class MitsubaLoaderTests : IDisposable
                 Assert.True(Math.Abs(z4) < 4, $"{kernel}, seen from z = {z}: {mean:F4}, expected {albedo} ({z4:F1} standard errors)");
             }
         }
-        Assert.Null(Only(Load("""<shape type="rectangle"><bsdf type="twosided"><bsdf type="diffuse"/></bsdf></shape>""")).Material.back);
+        Assert.Null(Only(Load("""<shape type="rectangle"><bsdf type="twosided"><bsdf type="diffuse"/></bsdf></shape>""")).Material.Back);
         Fails("""
             <shape type="rectangle"><bsdf type="twosided"><bsdf type="diffuse"/>
               <bsdf type="dielectric"/></bsdf></shape>
@@ -637,7 +637,7 @@ public sealed class MitsubaLoaderTests : IDisposable
                     scene.Intersect(ref ray);
                     Assert.True(ray.Hit, $"{name}: a ray from the centre must hit");
                     bool frontInside = flip ^ (name == "mirrored sphere");
-                    Assert.True(ray.backFacing != frontInside, $"{name}, flip_normals {flip}: hit its {(ray.backFacing ? "back" : "front")} from inside");
+                    Assert.True(ray.BackFacing != frontInside, $"{name}, flip_normals {flip}: hit its {(ray.BackFacing ? "back" : "front")} from inside");
                     // The mesh's interpolated shading normal turned with it (were it left alone, the one the kernels
                     // see would point away from the ray; for the flat shapes it faces the ray whatever happens).
                     if (name == "obj") Assert.True(Vector3.Dot(ray.N, D) < 0, $"{name}: normal {ray.N} does not face the ray {D}");
@@ -736,11 +736,11 @@ public sealed class MitsubaLoaderTests : IDisposable
             """);
         Assert.Empty(scene.Warnings);
         Assert.Equal(new Vector3(17, 12, 4), Only(scene).Material.emittance);
-        Assert.Equal(new Vector3(0.5f, 1, 2), scene.environment);
+        Assert.Equal(new Vector3(0.5f, 1, 2), scene.Environment);
         // A light with a bsdf reflects as it (see A_light_with_a_bsdf_also_reflects_as_the_bsdf_does); without one, nothing.
         Material lit = Only(Load("""<shape type="sphere"><bsdf type="diffuse"/><emitter type="area"><rgb name="radiance" value="1"/></emitter></shape>""")).Material;
-        Assert.Equal((Vector3.One, new Vector3(0.5f), false), (lit.emittance, lit.albedo, lit.twoSided));
-        Assert.False(Only(Load("""<shape type="sphere"><emitter type="area"/></shape>""")).Material.reflects);
+        Assert.Equal((Vector3.One, new Vector3(0.5f), false), (lit.emittance, lit.albedo, lit.TwoSided));
+        Assert.False(Only(Load("""<shape type="sphere"><emitter type="area"/></shape>""")).Material.Reflects);
         // An area emitter defined outside the shapes, with an id, lights the shape that refs it, as in Mitsuba; a second
         // shape that refs it is an error, as Mitsuba attaches an emitter to one shape; one without an id is attached to
         // nothing and emits nothing (a warning).
@@ -761,7 +761,7 @@ public sealed class MitsubaLoaderTests : IDisposable
         Fails("""<emitter type="area" id="unused"><rgb name="radiance" value="-3"/></emitter>""", 2, "must be finite and not negative");
         Scene loose = Load("""<emitter type="area"><rgb name="radiance" value="1"/></emitter>""");
         Assert.Contains(loose.Warnings, w => w.Contains(":2: warning: an area emitter outside any shape"));
-        Assert.Equal(Vector3.Zero, loose.environment);
+        Assert.Equal(Vector3.Zero, loose.Environment);
         // Mitsuba's area light emits 1 unless told.
         Assert.Equal(Vector3.One, Only(Load("""<shape type="sphere"><emitter type="area"/></shape>""")).Material.emittance);
         Fails("""<emitter type="point"/>""", 2, "<emitter type=\"point\"> is not supported");
@@ -826,7 +826,7 @@ public sealed class MitsubaLoaderTests : IDisposable
             <emitter type="constant"><rgb name="radiance" value="0.5"/></emitter>
             """);
         Assert.Equal((1f, "tent (radius 1)"), (scene.Camera.Filter.Radius, scene.Camera.Filter.Name));
-        Assert.Equal(new Vector3(0.5f), scene.environment);
+        Assert.Equal(new Vector3(0.5f), scene.Environment);
         Assert.Empty(scene.Warnings);
     }
 
@@ -882,7 +882,7 @@ public sealed class MitsubaLoaderTests : IDisposable
         Fails("""<shape type="sphere"><bsdf type="twosided"><bsdf type="dielectric"/></bsdf></shape>""", 2, "a twosided cannot wrap a dielectric");
         Fails("""<shape type="sphere"><bsdf type="twosided"><boolean name="allow_transmission" value="true"/><bsdf type="dielectric"/></bsdf></shape>""", 2, "allow_transmission is not supported");
         Scene allowed = Load("""<shape type="sphere"><bsdf type="twosided"><boolean name="allow_transmission" value="true"/><bsdf type="diffuse"/></bsdf></shape>""");
-        Assert.True(Only(allowed).Material.twoSided);
+        Assert.True(Only(allowed).Material.TwoSided);
         Assert.DoesNotContain(allowed.Warnings, w => w.Contains("allow_transmission"));
         Fails("""
             <shape type="sphere"><emitter type="area">
@@ -985,6 +985,6 @@ public sealed class MitsubaLoaderTests : IDisposable
         Scene ico = SceneFiles.Load("icosphere-mirror.xml");
         Assert.Equal((240, 160, 64), (ico.DefaultWidth, ico.DefaultHeight, ico.DefaultSamplesPerPixel));
         Assert.Equal(1280 + 3 + 1, ico.Prepare().PrimitiveCount);
-        Assert.Equal(1.5f, ico.Objects[3].Material.ior);
+        Assert.Equal(1.5f, ico.Objects[3].Material.Ior);
     }
 }

@@ -61,7 +61,7 @@ public sealed class MitsubaReferenceTests(ITestOutputHelper output)
     public void Furnace_converges_to_half_on_the_sphere_and_one_elsewhere()
     {
         Scene scene = SceneFiles.Load("furnace.xml");
-        Assert.Equal(System.Numerics.Vector3.One, scene.environment);
+        Assert.Equal(System.Numerics.Vector3.One, scene.Environment);
         Accumulator render = SceneFiles.Render(scene, scene.DefaultKernel!, 256);
         CameraView view = scene.Camera.ForImage(render.Width, render.Height);
         int sphere = 0, sky = 0;

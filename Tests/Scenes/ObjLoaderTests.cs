@@ -376,7 +376,7 @@ public sealed class ObjLoaderTests
             both++;
             Assert.InRange(onMesh.I.Length(), rMin - 1e-5, 1 + 1e-5);
             Assert.True(onMesh.t >= onSphere.t - 1e-5f, $"ray {i} meets the mesh before the sphere around it");
-            Assert.False(onMesh.backFacing);
+            Assert.False(onMesh.BackFacing);
         }
         Assert.True(both > 5000, $"only {both} rays hit both");
     }

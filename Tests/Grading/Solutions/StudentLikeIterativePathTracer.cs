@@ -16,10 +16,10 @@ public sealed class StudentLikeIterativePathTracer(Scene scene) : Kernel(scene)
         for (int depth = 0; depth < 64; depth++)
         {
             Scene.Intersect(ref ray);
-            if (!ray.Hit) return throughput * Scene.environment;
+            if (!ray.Hit) return throughput * Scene.Environment;
             Material material = Scene.GetMaterial(ray);
             if (material.isLight) return throughput * Scene.Emittance(ray);
-            if (ray.backFacing && !material.twoSided) return BLACK;
+            if (ray.BackFacing && !material.TwoSided) return BLACK;
             Vector3 R = DiffuseReflection(ray.N, ref rng);
             throughput *= 2 * PI * (material.albedo / PI) * Vector3.Dot(ray.N, R);
             ray = new Ray(ray.I + R * EPSILON, R);

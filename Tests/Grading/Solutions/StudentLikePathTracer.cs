@@ -38,26 +38,26 @@ public sealed class StudentLikePathTracer(Scene scene, PathVariant variant) : Ke
     private Vector3 Sample(Ray ray, ref Rng rng, int depth)
     {
         Scene.Intersect(ref ray);
-        if (!ray.Hit) return Scene.environment;
+        if (!ray.Hit) return Scene.Environment;
         Material material = Scene.GetMaterial(ray);
         if (material.isLight) return Scene.Emittance(ray);
         if (depth >= MaxDepth) return BLACK;
         Vector3 I = ray.I;
         Lobe lobe = variant switch
         {
-            PathVariant.HalfMirrorAsFullMirror when material.reflectivity > 0 => Lobe.Mirror,
-            PathVariant.HalfMirrorAsDiffuse => material.isMirror ? Lobe.Mirror : material.refractivity > 0 ? Lobe.Dielectric : Lobe.Diffuse,
+            PathVariant.HalfMirrorAsFullMirror when material.Reflectivity > 0 => Lobe.Mirror,
+            PathVariant.HalfMirrorAsDiffuse => material.isMirror ? Lobe.Mirror : material.Refractivity > 0 ? Lobe.Dielectric : Lobe.Diffuse,
             _ => material.ChooseLobe(rng.RandomFloat()),
         };
         if (lobe == Lobe.Mirror)
         {
-            if (ray.backFacing && !material.twoSided) return BLACK;
+            if (ray.BackFacing && !material.TwoSided) return BLACK;
             Vector3 M = Reflect(ray.D, ray.N);
             Vector3 tint = variant == PathVariant.MirrorIgnoresTint ? Vector3.One : material.albedo;
             return tint * Sample(new Ray(I + M * EPSILON, M), ref rng, depth + 1);
         }
         if (lobe == Lobe.Dielectric) return material.albedo * Dielectric(ray, material, ref rng, depth);
-        if (ray.backFacing && !material.twoSided) return BLACK;
+        if (ray.BackFacing && !material.TwoSided) return BLACK;
         if (variant == PathVariant.CosineWeighted)
         {
             Vector3 C = CosineWeightedDiffuseReflection(ray.N, ref rng);
@@ -73,8 +73,8 @@ public sealed class StudentLikePathTracer(Scene scene, PathVariant variant) : Ke
 
     private Vector3 Dielectric(in Ray ray, Material material, ref Rng rng, int depth)
     {
-        bool entering = !ray.backFacing;
-        float n1 = entering ? 1 : material.ior, n2 = entering ? material.ior : 1;
+        bool entering = !ray.BackFacing;
+        float n1 = entering ? 1 : material.Ior, n2 = entering ? material.Ior : 1;
         float cosI = -Vector3.Dot(ray.D, ray.N);
         float R = variant switch
         {
