@@ -1,5 +1,6 @@
 using System.Numerics;
 using System.Runtime.CompilerServices;
+using PathTracing.Acceleration;
 
 namespace PathTracing;
 
@@ -47,31 +48,9 @@ public static class RTTools
     {
         float cosTheta = rng.RandomFloat();
         float sinTheta = MathF.Sqrt(1f - cosTheta * cosTheta); // cosTheta < 1, so never negative
-        (float sinPhi, float cosPhi) = SinCosOfTurns(rng.RandomFloat()); // phi = 2 pi r
+        // phi = 2 pi r: MathF.SinCos(2 * PI * r), by a faster polynomial (SPEEDTRIX: docs/PERFORMANCE.md, "Sine and cosine")
+        (float sinPhi, float cosPhi) = FastMath.SinCosOfTurns(rng.RandomFloat());
         return ToWorld(new Vector3(sinTheta * cosPhi, sinTheta * sinPhi, cosTheta), N);
-    }
-
-    /// <summary>
-    /// sin and cos of the angle 2 pi <paramref name="turns"/>, to within 3e-8, for the sampling routines'
-    /// random angles: a polynomial on an eighth of a turn, turned into place by the quadrant, with no branch
-    /// and no call. MathF.SinCos was one of the largest costs of a path tracer's bounce here.
-    /// </summary>
-    [MethodImpl(MethodImplOptions.AggressiveInlining)]
-    public static (float Sin, float Cos) SinCosOfTurns(float turns)
-    {
-        float quadrants = MathF.Round(4f * turns);
-        int q = (int)quadrants;
-        float a = TWOPI * (turns - 0.25f * quadrants); // in [-pi/4, pi/4]
-        float a2 = a * a;
-        // Taylor series to a^9 and a^10: the first term left out is below 3e-8 on [-pi/4, pi/4].
-        float sin = a * (1f + a2 * (-1f / 6 + a2 * (1f / 120 + a2 * (-1f / 5040 + a2 * (1f / 362880)))));
-        float cos = 1f + a2 * (-0.5f + a2 * (1f / 24 + a2 * (-1f / 720 + a2 * (1f / 40320 + a2 * (-1f / 3628800)))));
-        // A quarter turn maps (sin, cos) to (cos, -sin): swap on odd quadrants, then set the signs.
-        float swap = q & 1;
-        float s = swap * cos + (1 - swap) * sin, c = swap * sin + (1 - swap) * cos;
-        s = BitConverter.Int32BitsToSingle(BitConverter.SingleToInt32Bits(s) ^ ((q & 2) << 30));
-        c = BitConverter.Int32BitsToSingle(BitConverter.SingleToInt32Bits(c) ^ (((q + 1) & 2) << 30));
-        return (s, c);
     }
 
     /// <summary>The density of <see cref="DiffuseReflection"/>: 1 / (2 pi) over the hemisphere.</summary>
@@ -84,7 +63,7 @@ public static class RTTools
     public static Vector3 CosineWeightedDiffuseReflection(Vector3 N, ref Rng rng)
     {
         float r = MathF.Sqrt(rng.RandomFloat());
-        (float sinPhi, float cosPhi) = SinCosOfTurns(rng.RandomFloat()); // phi = 2 pi r
+        (float sinPhi, float cosPhi) = FastMath.SinCosOfTurns(rng.RandomFloat()); // phi = 2 pi r, as in DiffuseReflection
         float x = r * cosPhi, y = r * sinPhi;
         return ToWorld(new Vector3(x, y, MathF.Sqrt(MathF.Max(0f, 1f - x * x - y * y))), N);
     }
@@ -97,7 +76,7 @@ public static class RTTools
     {
         float z = 1f - 2f * rng.RandomFloat();
         float r = MathF.Sqrt(MathF.Max(0f, 1f - z * z));
-        (float s, float c) = SinCosOfTurns(rng.RandomFloat());
+        (float s, float c) = FastMath.SinCosOfTurns(rng.RandomFloat()); // phi = 2 pi r, as in DiffuseReflection
         return new Vector3(r * c, r * s, z);
     }
 
@@ -185,7 +164,7 @@ public static class RTTools
     }
 
     /// <summary>The largest of a colour's three channels.</summary>
-    public static float MaxComponent(Vector3 c) => float.MaxNative(c.X, float.MaxNative(c.Y, c.Z)); // the processor's max: no NaN handling to pay for
+    public static float MaxComponent(Vector3 c) => MathF.Max(c.X, MathF.Max(c.Y, c.Z));
 
     /// <summary>The luminance of a linear sRGB colour (Rec. 709 weights).</summary>
     public static float Luminance(Vector3 c) => 0.2126f * c.X + 0.7152f * c.Y + 0.0722f * c.Z;

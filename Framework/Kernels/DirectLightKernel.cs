@@ -18,24 +18,24 @@ public abstract class DirectLightKernel(Scene scene) : Kernel(scene)
         if (!ray.Hit) return Scene.Environment;
         Material material = Scene.GetMaterial(ray);
         if (material.isLight && !material.Reflects) return Scene.Emittance(ray);
-        Vector3 reflected = Reflected(in ray, material, ref rng);
+        Vector3 reflected = ReflectedLight(in ray, material, ref rng);
         // a light that also reflects (a scene file's light with a bsdf, as Mitsuba has them) adds what it emits
         return material.isLight ? Scene.Emittance(ray) + reflected : reflected;
     }
 
     /// <summary>The light the surface a ray hit reflects along it: through a mirror or glass, or diffusely (<see cref="DirectLight"/>).</summary>
-    private Vector3 Reflected(in Ray ray, Material material, ref Rng rng)
+    private Vector3 ReflectedLight(in Ray ray, Material material, ref Rng rng)
     {
         switch (material.ChooseLobe(rng.RandomFloat()))
         {
             case Lobe.Mirror:
-                if (ray.BackFacing && !material.TwoSided) return BLACK;
+                if (!material.ReflectsFrom(ray)) return BLACK;
                 return material.albedo * LightSeenAlong(Scattering.Reflected(ray));
             case Lobe.Dielectric:
-                Ray through = Scattering.ThroughDielectric(ray, material, ref rng, out float crossing);
-                return material.albedo * crossing * LightSeenAlong(through);
+                Ray through = Scattering.ThroughDielectric(ray, material, ref rng, out float radianceScale);
+                return material.albedo * radianceScale * LightSeenAlong(through);
         }
-        if (ray.BackFacing && !material.TwoSided) return BLACK;
+        if (!material.ReflectsFrom(ray)) return BLACK;
         return DirectLight(ray, material, ref rng);
     }
 

@@ -19,7 +19,7 @@ public class IterativePathTracer(Scene scene) : Kernel(scene)
         Vector3 radiance = BLACK;
         // A depth limit of 0 allows no path at all, and the image is black, as in Mitsuba.
         if (Scene.MaxDepth == 0) return radiance;
-        for (int depth = 0; depth < PathTracer.MaxDepth; depth++)
+        for (int depth = 0; depth < Scene.BounceLimit; depth++)
         {
             Scene.Intersect(ref ray);
             if (!ray.Hit) return radiance + throughput * Scene.Environment;
@@ -29,22 +29,22 @@ public class IterativePathTracer(Scene scene) : Kernel(scene)
                 radiance += throughput * Scene.Emittance(ray);
                 if (!material.Reflects) return radiance;
             }
-            if (Scene.MaxDepth >= 0 && depth + 2 > Scene.MaxDepth) return radiance;
-            float survival = MathF.Min(1f, MaxComponent(material.albedo));
-            if (rng.RandomFloat() >= survival) return radiance;
+            // Russian roulette (slide 36), as in PathTracer
+            float survival = material.SurvivalProbability;
+            if (!Scene.PathMayContinue(depth) || rng.RandomFloat() >= survival) return radiance;
             throughput *= material.albedo / survival;
             switch (material.ChooseLobe(rng.RandomFloat()))
             {
                 case Lobe.Mirror:
-                    if (ray.BackFacing && !material.TwoSided) return radiance;
+                    if (!material.ReflectsFrom(ray)) return radiance;
                     ray = Scattering.Reflected(ray);
                     continue;
                 case Lobe.Dielectric:
-                    ray = Scattering.ThroughDielectric(ray, material, ref rng, out float crossing);
-                    throughput *= crossing;
+                    ray = Scattering.ThroughDielectric(ray, material, ref rng, out float radianceScale);
+                    throughput *= radianceScale;
                     continue;
             }
-            if (ray.BackFacing && !material.TwoSided) return radiance;
+            if (!material.ReflectsFrom(ray)) return radiance;
             Vector3 R = DiffuseReflection(ray.N, ref rng);
             // BRDF (albedo / pi) times cos_i over the density 1 / (2 pi); the albedo is already in the throughput.
             throughput *= 2.0f * Vector3.Dot(ray.N, R);

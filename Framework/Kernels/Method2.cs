@@ -22,27 +22,39 @@ public class Method2(Scene scene) : DirectLightKernel(scene)
         return direct;
     }
 
-    /// <summary>The listing of slide 22.</summary>
+    /// <summary>The listing of slide 22: its first lines, up to the shadow ray, are <see cref="VisibleLight"/>.</summary>
     protected virtual Vector3 AreaLight(in Ray ray, Material material, ref Rng rng)
+    {
+        // construct vector to random point on light; if it is in front, trace shadow ray
+        if (!VisibleLight(Scene, ray, ref rng, out LightSample light)) return BLACK;
+        // light is visible (V(p,p')=1); calculate transport
+        Vector3 BRDF = material.diffuse * INVPI;
+        float solidAngle = (light.cos_o * light.LIGHTAREA) / (light.dist * light.dist);
+        return BRDF * Scene.lightCount * light.lightColor * solidAngle * light.cos_i;
+    }
+
+    /// <summary>
+    /// Slide 22's first lines: a random point on a random light, seen from the hit of <paramref name="ray"/>; false when the
+    /// light is behind the surface point or faces away from it, or a shadow ray finds something in between. Next event
+    /// estimation takes its light samples here too.
+    /// </summary>
+    public static bool VisibleLight(Scene scene, in Ray ray, ref Rng rng, out LightSample sample)
     {
         Vector3 I = ray.I;
         // construct vector to random point on light
-        LightPoint light = Scene.RandomPointOnLight(ref rng);
+        LightPoint light = scene.RandomPointOnLight(ref rng);
         Vector3 L = light.P - I;
         float dist = L.Length();
         L /= dist;
         float cos_o = light.Cosine(-L); // the slide's Dot(-L, lightNormal), and right on a smooth mesh too (see LightPoint.Cosine)
         float cos_i = Vector3.Dot(L, ray.N);
-        if ((cos_o <= 0) || (cos_i <= 0)) return BLACK;
+        sample = new LightSample(light.lightColor, light.LIGHTAREA, dist, cos_o, cos_i);
+        // the slide's (cos_o <= 0) || (cos_i <= 0), written so that a NaN (a light point at I) is refused too
+        if (!(cos_o > 0) || !(cos_i > 0)) return false;
         // light is not behind surface point, trace shadow ray (IsOccluded: Intersect that stops at the first hit)
         // (EPSILON on the slide; the offset grows with the coordinates, see EpsilonAt: at either end of the shadow ray)
         float epsilon = MathF.Max(EpsilonAt(I), EpsilonAt(light.P));
-        Ray r = new Ray(I + epsilon * L, L, dist - 2 * epsilon);
-        if (Scene.IsOccluded(r)) return Vector3.Zero;
-        // light is visible (V(p,p')=1); calculate transport
-        Vector3 BRDF = material.diffuse * INVPI;
-        float solidAngle = (cos_o * light.LIGHTAREA) / (dist * dist);
-        return BRDF * Scene.lightCount * light.lightColor * solidAngle * cos_i;
+        return !scene.IsOccluded(new Ray(I + epsilon * L, L, dist - 2 * epsilon));
     }
 
     private Vector3 EnvironmentLight(in Ray ray, Material material, ref Rng rng)

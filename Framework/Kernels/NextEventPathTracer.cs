@@ -28,7 +28,7 @@ public class NextEventPathTracer(Scene scene) : Kernel(scene)
         // The density with which the last bounce chose the ray's direction; 0 after the camera, a mirror or glass,
         // whose directions light sampling cannot pick: what the ray then finds counts in full.
         float bouncePdf = 0;
-        for (int depth = 0; depth < PathTracer.MaxDepth; depth++)
+        for (int depth = 0; depth < Scene.BounceLimit; depth++)
         {
             Scene.Intersect(ref ray);
             if (!ray.Hit) return radiance + throughput * Scene.Environment;
@@ -38,27 +38,28 @@ public class NextEventPathTracer(Scene scene) : Kernel(scene)
                 radiance += throughput * Scene.Emittance(ray) * BounceWeight(bouncePdf, Scene.LightPdf(ray));
                 if (!material.Reflects) return radiance;
             }
-            if (Scene.MaxDepth >= 0 && depth + 2 > Scene.MaxDepth) return radiance;
+            if (!Scene.PathMayContinue(depth)) return radiance;
             Lobe lobe = material.ChooseLobe(rng.RandomFloat());
             if (lobe == Lobe.Diffuse)
             {
-                if (ray.BackFacing && !material.TwoSided) return radiance;
+                if (!material.ReflectsFrom(ray)) return radiance;
                 // next event estimation: the light this vertex gets straight from a light, before the path goes on
                 if (Scene.lightCount > 0) radiance += throughput * LightSampled(ray, material, ref rng);
             }
-            float survival = MathF.Min(1f, MaxComponent(material.albedo));
+            // Russian roulette (slide 36), as in PathTracer
+            float survival = material.SurvivalProbability;
             if (rng.RandomFloat() >= survival) return radiance;
             throughput *= material.albedo / survival;
             switch (lobe)
             {
                 case Lobe.Mirror:
-                    if (ray.BackFacing && !material.TwoSided) return radiance;
+                    if (!material.ReflectsFrom(ray)) return radiance;
                     ray = Scattering.Reflected(ray);
                     bouncePdf = 0;
                     continue;
                 case Lobe.Dielectric:
-                    ray = Scattering.ThroughDielectric(ray, material, ref rng, out float crossing);
-                    throughput *= crossing;
+                    ray = Scattering.ThroughDielectric(ray, material, ref rng, out float radianceScale);
+                    throughput *= radianceScale;
                     bouncePdf = 0;
                     continue;
             }
@@ -78,23 +79,12 @@ public class NextEventPathTracer(Scene scene) : Kernel(scene)
     /// </summary>
     private Vector3 LightSampled(in Ray ray, Material material, ref Rng rng)
     {
-        Vector3 I = ray.I;
-        LightPoint light = Scene.RandomPointOnLight(ref rng);
-        Vector3 L = light.P - I;
-        float dist = L.Length();
-        L /= dist;
-        // 0 where the light does not emit towards I (on a smooth mesh, by its interpolated normal, see LightPoint.Cosine)
-        float cos_o = light.Cosine(-L);
-        float cos_i = Vector3.Dot(L, ray.N);
-        // written so that a NaN (a light point at I) is refused too
-        if (!(cos_i > 0) || !(cos_o > 0)) return BLACK;
-        float epsilon = MathF.Max(EpsilonAt(I), EpsilonAt(light.P));
-        if (Scene.IsOccluded(new Ray(I + epsilon * L, L, dist - 2 * epsilon))) return BLACK;
-        float lightPdf = Scene.LightPdf(dist, light.LIGHTAREA, cos_o);
+        if (!Method2.VisibleLight(Scene, ray, ref rng, out LightSample light)) return BLACK;
+        float lightPdf = Scene.LightPdf(light.dist, light.LIGHTAREA, light.cos_o);
         // a light point closer than 1e-19 (its squared distance below float's range) has no finite estimate: none
         if (!(lightPdf > 0)) return BLACK;
-        float bsdfPdf = CosineWeightedPdf(cos_i);
-        return material.diffuse * INVPI * light.lightColor * (cos_i / lightPdf * Weight(lightPdf, bsdfPdf));
+        float bsdfPdf = CosineWeightedPdf(light.cos_i);
+        return material.diffuse * INVPI * light.lightColor * (light.cos_i / lightPdf * Weight(lightPdf, bsdfPdf));
     }
 
     /// <summary>The weight of a light found by a bounce of density <paramref name="bouncePdf"/> (0: not by a diffuse bounce, weight 1).</summary>

@@ -45,6 +45,18 @@ public sealed class Material
     /// <summary>The probability of diffuse reflection: what is left after mirror and dielectric.</summary>
     public float DiffuseProbability => MathF.Max(0f, 1f - Reflectivity - Refractivity);
 
+    /// <summary>
+    /// True when the side of the surface <paramref name="ray"/> hit reflects light: always for a two-sided material, only
+    /// its front for a one-sided one (Mitsuba's one-sided BSDFs are black from behind).
+    /// </summary>
+    public bool ReflectsFrom(in Ray ray) => TwoSided || !ray.BackFacing;
+
+    /// <summary>
+    /// The probability that Russian roulette lets a path go on at this surface (slide 36: a particle is absorbed with
+    /// probability 1 - albedo): the albedo's largest channel, at most 1. A surviving path carries 1 / survival more.
+    /// </summary>
+    public float SurvivalProbability => MathF.Min(1f, Acceleration.FastMath.MaxComponent(albedo));
+
     /// <summary>Picks what the surface does for one uniform random number <paramref name="r"/> in [0, 1).</summary>
     [System.Runtime.CompilerServices.MethodImpl(System.Runtime.CompilerServices.MethodImplOptions.AggressiveInlining)]
     public Lobe ChooseLobe(float r)

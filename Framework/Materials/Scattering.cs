@@ -17,7 +17,7 @@ public static class Scattering
     /// The ray that leaves a smooth dielectric (slide 38): it reflects with the probability the Fresnel
     /// equations give and refracts otherwise; past the critical angle it always reflects (total internal
     /// reflection). Choosing with the Fresnel probability makes the weight of either choice one, but for
-    /// the change in radiance across the surface: <paramref name="weight"/> is 1 for the reflected ray and
+    /// the change in radiance across the surface: <paramref name="radianceScale"/> is 1 for the reflected ray and
     /// (n1 / n2)^2 for the refracted one.
     /// </summary>
     /// <remarks>
@@ -28,7 +28,7 @@ public static class Scattering
     /// on an open one (a single pane, an open mesh) they do not, and Mitsuba 3 (its dielectric's
     /// <c>eta_ti^2</c> in radiance mode) darkens what is seen through it by that factor. So do the kernels here.
     /// </remarks>
-    public static Ray ThroughDielectric(in Ray hit, Material material, ref Rng rng, out float weight)
+    public static Ray ThroughDielectric(in Ray hit, Material material, ref Rng rng, out float radianceScale)
     {
         bool entering = !hit.BackFacing;
         float n1 = entering ? 1f : material.Ior, n2 = entering ? material.Ior : 1f;
@@ -38,10 +38,10 @@ public static class Scattering
         if (rng.RandomFloat() >= reflectance && Refract(hit.D, hit.N, n1, n2, out Vector3 T))
         {
             float ratio = n1 / n2;
-            weight = ratio * ratio;
+            radianceScale = ratio * ratio;
             return new Ray(I + T * EpsilonAt(I), T);
         }
-        weight = 1f;
+        radianceScale = 1f;
         Vector3 R = Reflect(hit.D, hit.N);
         return new Ray(I + R * EpsilonAt(I), R);
     }

@@ -95,18 +95,37 @@ public static class FrameRenderer
         return ForCameraRays(kernel).Sample(ray, ref rng);
     }
 
-    /// <summary>The kernel that camera rays go to: <paramref name="kernel"/>, or for a scene that hides its lights, <see cref="PastLights"/> around it.</summary>
-    private static IKernel ForCameraRays(IKernel kernel) => kernel.Scene.HideEmitters ? new PastLights(kernel) : kernel;
+    /// <summary>The kernel that camera rays go to: <paramref name="kernel"/>, or for a scene that hides its lights, <see cref="HiddenEmitters"/> around it.</summary>
+    private static IKernel ForCameraRays(IKernel kernel) => kernel.Scene.HideEmitters ? new HiddenEmitters(kernel) : kernel;
 
     /// <summary>
     /// A kernel whose camera rays first pass the lights, for a scene that hides them from the camera
-    /// (<see cref="Scene.HideEmitters"/>), and see black where <see cref="Scene.PastLights"/> says so. A wrapper, so that the render loop
-    /// of every other scene stays as it is.
+    /// (<see cref="Scene.HideEmitters"/>, Mitsuba's <c>hide_emitters</c>). A wrapper, so that the render loop of every other
+    /// scene stays as it is.
     /// </summary>
-    private sealed class PastLights(IKernel inner) : IKernel
+    internal sealed class HiddenEmitters(IKernel inner) : IKernel
     {
         public Scene Scene => inner.Scene;
 
-        public Vector3 Sample(Ray ray, ref Rng rng) => Scene.PastLights(ref ray) ? inner.Sample(ray, ref rng) : Vector3.Zero;
+        public Vector3 Sample(Ray ray, ref Rng rng) => PastLights(Scene, ref ray) ? inner.Sample(ray, ref rng) : Vector3.Zero;
+
+        /// <summary>
+        /// Moves a camera ray past the lights it meets before anything else (as Mitsuba skips them), and returns false when
+        /// the camera sees black along it: when it then leaves the scene, or passes more lights than any real scene stacks up.
+        /// </summary>
+        internal static bool PastLights(Scene scene, ref Ray ray)
+        {
+            for (int passed = 0; passed < 1000; passed++)
+            {
+                Ray probe = new(ray.O, ray.D, ray.t);
+                scene.Intersect(ref probe);
+                if (!probe.Hit) return false;
+                if (!scene.GetMaterial(probe.objIdx).isLight) return true;
+                Vector3 I = probe.I;
+                float epsilon = RTTools.EpsilonAt(I);
+                ray = new Ray(I + epsilon * ray.D, ray.D, ray.t - probe.t - epsilon);
+            }
+            return false;
+        }
     }
 }

@@ -87,7 +87,7 @@ public class SamplingTests
         double worst = 0;
         foreach (float u in turns)
         {
-            (float s, float c) = RTTools.SinCosOfTurns(u);
+            (float s, float c) = PathTracing.Acceleration.FastMath.SinCosOfTurns(u);
             double angle = 2 * Math.PI * u;
             worst = Math.Max(worst, Math.Max(Math.Abs(s - Math.Sin(angle)), Math.Abs(c - Math.Cos(angle))));
         }

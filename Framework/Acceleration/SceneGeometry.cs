@@ -1,0 +1,121 @@
+using System.Numerics;
+using System.Runtime.CompilerServices;
+
+namespace PathTracing.Acceleration;
+
+/// <summary>
+/// The engine behind <see cref="Scene.Intersect"/> and <see cref="Scene.IsOccluded"/>: every object's primitives in one
+/// BVH, the infinite planes beside it (a BVH cannot hold what has no bounds), and what a hit needs to set its normal.
+/// </summary>
+/// <remarks>SPEEDTRIX: the hit's facing test is written out, not <c>Vector3.Dot</c> (docs/PERFORMANCE.md, "Setting the normal").</remarks>
+internal sealed class SceneGeometry
+{
+    private readonly Bvh bvh;
+    private readonly PrimitiveInfo[] infos;
+    private readonly Vector3[] cornerNormals;
+    private readonly (Vector3 N, float d, int objIdx, int material)[] planes;
+
+    /// <summary>Gathers the primitives of <paramref name="objects"/> (each with its own index as objIdx and material) and builds the BVH over them.</summary>
+    public SceneGeometry(IReadOnlyList<SceneObject> objects)
+    {
+        var sink = new PrimitiveSink();
+        for (int i = 0; i < objects.Count; i++)
+        {
+            sink.ObjIdx = i;
+            sink.Material = i;
+            objects[i].Shape.AppendTo(sink);
+        }
+        bvh = new Bvh(System.Runtime.InteropServices.CollectionsMarshal.AsSpan(sink.Primitives));
+        infos = new PrimitiveInfo[bvh.Primitives.Length];
+        for (int i = 0; i < infos.Length; i++) infos[i] = sink.Infos[bvh.Order[i]] with { Kind = bvh.Primitives[i].Kind };
+        cornerNormals = sink.CornerNormals.ToArray();
+        planes = sink.Planes.ToArray();
+    }
+
+    public Bvh Bvh => bvh;
+
+    /// <summary>The primitives in BVH order, and what each belongs to.</summary>
+    public ReadOnlySpan<Primitive> Primitives => bvh.Primitives;
+    public ReadOnlySpan<PrimitiveInfo> Infos => infos;
+
+    /// <summary>The objects the infinite planes belong to.</summary>
+    public IEnumerable<int> PlaneObjects => planes.Select(p => p.objIdx);
+
+    /// <summary>See <see cref="Scene.Intersect"/>.</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    public void Intersect(ref Ray ray)
+    {
+        RayCounter.Add();
+        int planeHit = -1;
+        for (int i = 0; i < planes.Length; i++)
+        {
+            float t = PlaneDistance(i, in ray);
+            if (t > 0 && t < ray.t)
+            {
+                ray.t = t;
+                planeHit = i;
+            }
+        }
+        if (bvh.Intersect(ref ray))
+        {
+            ref PrimitiveInfo info = ref infos[ray.PrimIdx];
+            ray.objIdx = info.ObjIdx;
+            Vector3 geometric = GeometricNormal(ray.PrimIdx, ray.I);
+            Vector3 shading = geometric;
+            // Where the corners have normals (a smooth mesh), the side that was hit is the interpolated normal's side, as
+            // in Mitsuba, whose one-sided materials and lights answer by the shading frame: near a coarse mesh's outline
+            // a ray can meet a triangle's front where its interpolated normal faces away, and Mitsuba shows black there.
+            if (info.CornerNormals >= 0) shading = InterpolatedNormal(info.CornerNormals, ray.u, ray.v);
+            SetNormal(ref ray, shading);
+        }
+        else if (planeHit >= 0)
+        {
+            ray.objIdx = planes[planeHit].objIdx;
+            ray.PrimIdx = -1;
+            SetNormal(ref ray, planes[planeHit].N);
+        }
+    }
+
+    /// <summary>See <see cref="Scene.IsOccluded"/>.</summary>
+    public bool IsOccluded(in Ray ray)
+    {
+        RayCounter.Add();
+        for (int i = 0; i < planes.Length; i++)
+        {
+            float t = PlaneDistance(i, in ray);
+            if (t > 0 && t < ray.t) return true;
+        }
+        return bvh.IsOccluded(ray.O, ray.D, ray.t);
+    }
+
+    /// <summary>The outward normal of primitive <paramref name="prim"/> (BVH order) at its point <paramref name="I"/>: its own plane's, or a sphere's radius.</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    public Vector3 GeometricNormal(int prim, Vector3 I)
+    {
+        ref PrimitiveInfo info = ref infos[prim];
+        return info.Kind == PrimitiveKind.Sphere
+            ? (info.Inward ? -1 : 1) * Vector3.Normalize(I - bvh.Primitives[prim].A)
+            : info.Normal;
+    }
+
+    /// <summary>
+    /// A smooth mesh triangle's normal at barycentrics (<paramref name="u"/>, <paramref name="v"/>) (the weights of its edges E1 and
+    /// E2, as the intersection test gives them), interpolated from its corners' normals, which start at <paramref name="corners"/>.
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    public Vector3 InterpolatedNormal(int corners, float u, float v) =>
+        Vector3.Normalize((1 - u - v) * cornerNormals[corners] + u * cornerNormals[corners + 1] + v * cornerNormals[corners + 2]);
+
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static void SetNormal(ref Ray ray, Vector3 shading)
+    {
+        // The normal the kernels see faces the ray, and BackFacing says whether it had to be turned round for that.
+        ray.BackFacing = shading.X * ray.D.X + shading.Y * ray.D.Y + shading.Z * ray.D.Z > 0; // SPEEDTRIX: not Vector3.Dot (docs/PERFORMANCE.md)
+        ray.N = ray.BackFacing ? -shading : shading;
+    }
+
+    /// <summary>Distance along the ray to infinite plane <paramref name="i"/>; NaN or infinite when the ray runs parallel to it.</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private float PlaneDistance(int i, in Ray ray) =>
+        -(Vector3.Dot(planes[i].N, ray.O) + planes[i].d) / Vector3.Dot(planes[i].N, ray.D);
+}
