@@ -7,8 +7,11 @@ namespace PathTracing.Acceleration;
 /// The engine behind <see cref="Scene.Intersect"/> and <see cref="Scene.IsOccluded"/>: every object's primitives in one
 /// BVH, the infinite planes beside it (a BVH cannot hold what has no bounds), and what a hit needs to set its normal.
 /// </summary>
-/// <remarks>SPEEDTRIX: the hit's facing test is written out, not <c>Vector3.Dot</c> (docs/PERFORMANCE.md, "Setting the normal").</remarks>
-internal sealed class SceneGeometry
+/// <remarks>
+/// A struct held in the <see cref="Scene"/>, so that the scene's calls reach the BVH with no pointer more than when the
+/// scene held it itself (SPEEDTRIX); the hit's facing test is written out, not <c>Vector3.Dot</c> (docs/PERFORMANCE.md, "Setting the normal").
+/// </remarks>
+internal readonly struct SceneGeometry
 {
     private readonly Bvh bvh;
     private readonly PrimitiveInfo[] infos;

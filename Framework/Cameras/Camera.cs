@@ -135,7 +135,7 @@ public readonly struct CameraView
     public Ray Generate(float x, float y)
     {
         Vector3 d = topLeft + x * pixelRight + y * pixelDown;
-        // Normalised by hand: Vector3.Normalize's dot product (dpps) is slow on the machines measured.
+        // normalised by hand, not by Vector3.Normalize (SPEEDTRIX: docs/PERFORMANCE.md, "Dot products")
         float length = MathF.Sqrt(d.X * d.X + d.Y * d.Y + d.Z * d.Z);
         // d is 1 along the view direction, so the clipping planes are nearClip * d and farClip * d away (without
         // clipping, 0 * d adds nothing to the position and the ray has no end: the rays of before, to the bit).

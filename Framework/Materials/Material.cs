@@ -55,7 +55,7 @@ public sealed class Material
     /// The probability that Russian roulette lets a path go on at this surface (slide 36: a particle is absorbed with
     /// probability 1 - albedo): the albedo's largest channel, at most 1. A surviving path carries 1 / survival more.
     /// </summary>
-    public float SurvivalProbability => MathF.Min(1f, Acceleration.FastMath.MaxComponent(albedo));
+    public float SurvivalProbability => MathF.Min(1f, Acceleration.FastMath.MaxComponent(albedo)); // SPEEDTRIX: the processor's max (docs/PERFORMANCE.md)
 
     /// <summary>Picks what the surface does for one uniform random number <paramref name="r"/> in [0, 1).</summary>
     [System.Runtime.CompilerServices.MethodImpl(System.Runtime.CompilerServices.MethodImplOptions.AggressiveInlining)]

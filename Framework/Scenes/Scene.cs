@@ -20,7 +20,7 @@ public sealed class Scene
     private readonly List<SceneObject> objects = new();
     private readonly object prepareLock = new();
     private volatile bool prepared;
-    private SceneGeometry geometry = null!;
+    private SceneGeometry geometry;
     private LightTable lights = null!;
     private Material[] materials = [];
 
@@ -142,7 +142,7 @@ public sealed class Scene
     public float LightPdf(float distance, float lightArea, float cos_o) => lights.LightPdf(distance, lightArea, cos_o);
 
     /// <summary>Number of primitives (triangles, quads, spheres) in the BVH.</summary>
-    public int PrimitiveCount => geometry?.Primitives.Length ?? 0;
+    public int PrimitiveCount => prepared ? geometry.Primitives.Length : 0;
 
     /// <summary>The BVH over the primitives, for tests that look at how it stores them.</summary>
     internal Bvh Accelerator => geometry.Bvh;
