@@ -18,7 +18,8 @@ internal struct BvhNode
 /// <summary>
 /// A bounding volume hierarchy over primitives, built top-down with the surface area heuristic
 /// evaluated over binned centroids, pricing a leaf by the SIMD tests it takes (<see cref="LeafTests"/>). The binary tree
-/// built here is then collapsed into a tree of 8 or 16 children per node for traversal (BvhTraversal.cs).
+/// built here is then collapsed into a tree of 8 or 16 children per node (BvhCollapse.cs, WideNode.cs) for traversal
+/// (BvhTraversal.cs, BvhOcclusion.cs).
 /// </summary>
 internal sealed unsafe partial class Bvh
 {
