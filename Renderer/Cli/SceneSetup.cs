@@ -46,14 +46,13 @@ internal static class SceneSetup
         }
     }
 
-    /// <summary>The registered name of the kernel to use: <paramref name="requested"/>, else the scene's default, else the registry's.</summary>
+    /// <summary>The registered name of the kernel to use: <paramref name="requested"/>, else the scene's (<see cref="RenderJob.KernelFor"/>).</summary>
     public static string KernelName(Scene scene, string? requested)
     {
         RegisterKernels();
-        string name = requested ?? scene.DefaultKernel ?? KernelRegistry.DefaultName;
         try
         {
-            return KernelRegistry.Get(name).Name;
+            return RenderJob.KernelFor(scene, requested);
         }
         catch (KeyNotFoundException e)
         {

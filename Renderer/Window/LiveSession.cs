@@ -76,8 +76,7 @@ public sealed partial class LiveSession : IDisposable
         Kernels = KernelRegistry.All;
         if (Kernels.Count == 0) throw new InvalidOperationException("no kernels are registered");
         kernels = new IKernel?[Kernels.Count];
-        string name = kernelName ?? scene.DefaultKernel ?? KernelRegistry.DefaultName;
-        kernelIndex = IndexOf(KernelRegistry.Get(name).Name);
+        kernelIndex = IndexOf(RenderJob.KernelFor(scene, kernelName));
         leftKernelIndex = IndexOf("method1") is int m1 and >= 0 ? m1 : kernelIndex;
         rightKernelIndex = IndexOf("method2") is int m2 and >= 0 ? m2 : kernelIndex;
         KernelFor(kernelIndex);
