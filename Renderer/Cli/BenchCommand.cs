@@ -60,7 +60,6 @@ internal static class BenchCommand
     {
         if (all && kernelName is not null) throw new CliException(ExitCodes.Usage, "--all and --kernel: give one or the other");
         Scene scene = SceneSetup.LoadScene(sceneName, context.Error);
-        SceneSetup.RegisterKernels();
         IReadOnlyList<string> kernels = all ? KernelRegistry.All.Select(k => k.Name).ToArray() : [SceneSetup.KernelName(scene, kernelName)];
         ImageSize size = requestedSize ?? new ImageSize(scene.DefaultWidth, scene.DefaultHeight);
         MemoryCheck.Check(size, requestedSize, sceneName);

@@ -1,5 +1,7 @@
 using System.CommandLine;
 using System.CommandLine.Parsing;
+using PathTracing.Assignments;
+using PathTracing.Kernels;
 
 namespace PathTracing.Rendering.Cli;
 
@@ -18,6 +20,7 @@ public static class Cli
     {
         try
         {
+            RegisterStudentKernels();
             RootCommand root = CreateRoot(context);
             ParseResult result = root.Parse(args);
             if (result.Errors.Count > 0) return ReportParseErrors(context, result);
@@ -34,6 +37,9 @@ public static class Cli
             return Guard(context, () => throw e);
         }
     }
+
+    /// <summary>The students' kernels (the Assignments assembly) join the registry once, as the program starts, before any command looks one up.</summary>
+    private static void RegisterStudentKernels() => KernelRegistry.AddAssembly(typeof(AssignmentsAssembly).Assembly);
 
     private static RootCommand CreateRoot(CliContext context)
     {

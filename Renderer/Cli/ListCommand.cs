@@ -16,7 +16,6 @@ internal static class ListCommand
 
     public static int Execute(CliContext context)
     {
-        SceneSetup.RegisterKernels();
         TextWriter output = context.Out;
         IReadOnlyList<KernelInfo> kernels = KernelRegistry.All;
         int width = SceneLibrary.BuiltIn.Select(s => s.Name.Length).Concat(kernels.Select(k => k.Name.Length)).Max() + 2;

@@ -1,4 +1,3 @@
-using PathTracing.Assignments;
 using PathTracing.Kernels;
 using PathTracing.Scenes;
 
@@ -11,9 +10,6 @@ namespace PathTracing.Rendering.Cli;
 /// </summary>
 internal static class SceneSetup
 {
-    /// <summary>Adds the students' kernels to the registry; called before any kernel is looked up.</summary>
-    public static void RegisterKernels() => KernelRegistry.AddAssembly(typeof(AssignmentsAssembly).Assembly);
-
     /// <summary>
     /// The scene of that name or file; a name that is neither is a usage error (exit 2), an error in a
     /// scene file (exit 3) prints as "file:line: problem". The loader's warnings (harmless attributes it
@@ -49,7 +45,6 @@ internal static class SceneSetup
     /// <summary>The registered name of the kernel to use: <paramref name="requested"/>, else the scene's (<see cref="RenderJob.KernelFor"/>).</summary>
     public static string KernelName(Scene scene, string? requested)
     {
-        RegisterKernels();
         try
         {
             return RenderJob.KernelFor(scene, requested);
