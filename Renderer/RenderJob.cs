@@ -1,4 +1,5 @@
 using PathTracing.Kernels;
+using PathTracing.Scenes;
 
 namespace PathTracing.Rendering;
 
@@ -23,4 +24,15 @@ public sealed record RenderJob(string SceneArgument, Scene Scene, string Kernel,
     /// <see cref="KeyNotFoundException"/> (naming the kernels there are) for a name that is not registered.
     /// </summary>
     public static string KernelFor(Scene scene, string? requested) => KernelRegistry.Get(requested ?? DefaultKernel(scene)).Name;
+
+    /// <summary>
+    /// A job on the scene <paramref name="sceneArgument"/> (a built-in scene's name or a scene file's path), loaded and
+    /// prepared here, for callers without a command line (the tests); the loader's and the registry's exceptions come out
+    /// as they are. The command line resolves its own, with its messages and exit codes (<c>Cli/SceneSetup.cs</c>).
+    /// </summary>
+    public static RenderJob Load(string sceneArgument, string? kernel, int width, int height, uint seed)
+    {
+        Scene scene = SceneLibrary.Load(sceneArgument).Prepare();
+        return new RenderJob(sceneArgument, scene, KernelFor(scene, kernel), width, height, seed);
+    }
 }

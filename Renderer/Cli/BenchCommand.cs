@@ -55,17 +55,29 @@ internal static class BenchCommand
         return command;
     }
 
+    /// <summary>Resolves the scene and kernel named, then measures them (<see cref="Bench"/>); returns the exit code.</summary>
     public static int Execute(CliContext context, string sceneName, string? kernelName, bool all, ImageSize? requestedSize,
         TimeSpan measured, TimeSpan warmup, int? threads, int samplesPerFrame, uint seed)
     {
         if (all && kernelName is not null) throw new CliException(ExitCodes.Usage, "--all and --kernel: give one or the other");
-        Scene scene = SceneSetup.LoadScene(sceneName, context.Error);
-        IReadOnlyList<string> kernels = all ? KernelRegistry.All.Select(k => k.Name).ToArray() : [SceneSetup.KernelName(scene, kernelName)];
-        ImageSize size = requestedSize ?? new ImageSize(scene.DefaultWidth, scene.DefaultHeight);
-        MemoryCheck.Check(size, requestedSize, sceneName);
+        RenderJob job = SceneSetup.Resolve(sceneName, kernelName, requestedSize, seed, context.Error);
+        return Bench(context, job, all, requestedSize, measured, warmup, threads, samplesPerFrame);
+    }
+
+    /// <summary>
+    /// Measures the job's kernel, or with <paramref name="all"/> every registered kernel, on the job's scene, size and seed,
+    /// and prints the table; <paramref name="requestedSize"/> is the <c>--size</c> given, if any.
+    /// </summary>
+    public static int Bench(CliContext context, RenderJob job, bool all, ImageSize? requestedSize,
+        TimeSpan measured, TimeSpan warmup, int? threads, int samplesPerFrame)
+    {
+        Scene scene = job.Scene;
+        IReadOnlyList<string> kernels = all ? KernelRegistry.All.Select(k => k.Name).ToArray() : [job.Kernel];
+        var size = new ImageSize(job.Width, job.Height);
+        MemoryCheck.Check(size, requestedSize, job.SceneArgument);
         // More threads than cores still run on the cores there are: "per core" divides by the cores used.
         int threadsUsed = Math.Min(threads ?? Environment.ProcessorCount, Environment.ProcessorCount);
-        var settings = new RenderSettings { Seed = seed, SamplesPerFrame = samplesPerFrame, MaxThreads = threads ?? -1 };
+        var settings = new RenderSettings { Seed = job.Seed, SamplesPerFrame = samplesPerFrame, MaxThreads = threads ?? -1 };
         IProgressDisplay display = ProgressDisplay.For(context);
 
         var results = new List<BenchResult>();

@@ -4,9 +4,8 @@ using PathTracing.Scenes;
 
 namespace PathTracing.Rendering.Cli;
 
-/// <summary>Everything a headless render needs, after the command line is read; null means "the scene's default".</summary>
-internal sealed record RenderRequest(string Scene, string? Kernel, ImageSize? Size, int? SamplesPerPixel, TimeSpan? Time,
-    int SamplesPerFrame, uint Seed, int? Threads, float Exposure, string? Out);
+/// <summary>How a headless render of a <see cref="RenderJob"/> runs and where it writes; null means "the scene's default".</summary>
+internal sealed record RenderRequest(int? SamplesPerPixel, TimeSpan? Time, int SamplesPerFrame, int? Threads, float Exposure, string? Out);
 
 /// <summary>
 /// <c>render</c>: renders a scene headless, progressively, and writes the average as a PNG (tone mapped)
@@ -43,31 +42,42 @@ internal static class RenderCommand
         {
             scene, kernel, spp, time, size, seed, threads, spf, exposure, output,
         };
-        command.SetAction(result => Cli.Guard(context, () => Execute(context, new RenderRequest(
-            result.GetValue(scene) ?? SceneLibrary.DefaultName, result.GetValue(kernel), result.GetValue(size), result.GetValue(spp),
-            result.GetValue(time), result.GetValue(spf) ?? 1, result.GetValue(seed), result.GetValue(threads),
-            result.GetValue(exposure), result.GetValue(output)))));
+        command.SetAction(result => Cli.Guard(context, () => Execute(context,
+            result.GetValue(scene) ?? SceneLibrary.DefaultName, result.GetValue(kernel), result.GetValue(size), result.GetValue(seed),
+            new RenderRequest(result.GetValue(spp), result.GetValue(time), result.GetValue(spf) ?? 1, result.GetValue(threads),
+                result.GetValue(exposure), result.GetValue(output)))));
         return command;
     }
 
-    /// <summary>Renders as <paramref name="request"/> says and writes the file; returns the exit code.</summary>
-    public static int Execute(CliContext context, RenderRequest request)
+    /// <summary>Resolves the scene and kernel named, then renders them as <paramref name="request"/> says (<see cref="Render"/>); returns the exit code.</summary>
+    public static int Execute(CliContext context, string sceneName, string? kernelName, ImageSize? requestedSize, uint seed, RenderRequest request)
     {
         if (request.Out is not null) OutputFile.FormatOf(request.Out);
-        Scene scene = SceneSetup.LoadScene(request.Scene, context.Error);
-        string kernelName = SceneSetup.KernelName(scene, request.Kernel);
-        string path = request.Out ?? $"{SceneSetup.SceneLabel(request.Scene)}-{kernelName}.png";
+        RenderJob job = SceneSetup.Resolve(sceneName, kernelName, requestedSize, seed, context.Error);
+        return Render(context, job, requestedSize, request);
+    }
+
+    /// <summary>
+    /// Renders <paramref name="job"/> as <paramref name="request"/> says and writes the file; returns the exit code. The
+    /// window's headless fallback comes here with the job it already has. <paramref name="requestedSize"/> is the
+    /// <c>--size</c> given, if any, which a size too large for the memory is then blamed on.
+    /// </summary>
+    public static int Render(CliContext context, RenderJob job, ImageSize? requestedSize, RenderRequest request)
+    {
+        Scene scene = job.Scene;
+        string kernelName = job.Kernel;
+        string path = request.Out ?? $"{SceneSetup.SceneLabel(job.SceneArgument)}-{kernelName}.png";
         OutputFile.FormatOf(path);
         // From the probe of the output's folder to the end of the write, the signals are handled: one
         // stops the render after its frame and lets the write finish, a second deletes the temporary file
         // before the process ends.
         using var signals = new SignalScope(context);
         OutputFile.CheckWritable(path);
-        ImageSize size = request.Size ?? new ImageSize(scene.DefaultWidth, scene.DefaultHeight);
-        MemoryCheck.Check(size, request.Size, request.Scene);
+        var size = new ImageSize(job.Width, job.Height);
+        MemoryCheck.Check(size, requestedSize, job.SceneArgument);
         var kernel = SceneSetup.CreateKernel(kernelName, scene);
         int? samples = request.SamplesPerPixel ?? (request.Time is null ? scene.DefaultSamplesPerPixel : null);
-        var plan = new RenderPlan(samples, request.Time, request.SamplesPerFrame, request.Seed, request.Threads);
+        var plan = new RenderPlan(samples, request.Time, request.SamplesPerFrame, job.Seed, request.Threads);
 
         RenderOutcome outcome = ProgressiveRender.Run(kernel, size, plan, ProgressDisplay.For(context), $"{scene.Name} {kernelName} {size}", signals.Token);
         Accumulator accumulator = outcome.Accumulator;

@@ -4,18 +4,32 @@ using PathTracing.Scenes;
 namespace PathTracing.Rendering.Cli;
 
 /// <summary>
-/// From the command line's names to a scene and a kernel: loads the scene (a built-in name or a file),
-/// picks the kernel (the one named, else the scene's, else the registry's default) and makes it.
-/// Failures become <see cref="CliException"/>s with the exit code that tells them apart.
+/// From the command line's names to a scene and a kernel: <see cref="Resolve"/> loads the scene (a built-in name or
+/// a file) and picks the kernel (the one named, else the scene's, else the registry's default) once, into the
+/// <see cref="RenderJob"/> every command takes; <see cref="CreateKernel"/> makes the kernel. Failures become
+/// <see cref="CliException"/>s with the exit code that tells them apart.
 /// </summary>
 internal static class SceneSetup
 {
+    /// <summary>
+    /// The job the command line asks for: the scene <paramref name="nameOrPath"/> loaded and prepared (see
+    /// <see cref="LoadScene"/>), the kernel <paramref name="kernel"/> or the scene's (exit 2 for a name not
+    /// registered), the <paramref name="size"/> asked for or the scene's, and the seed.
+    /// </summary>
+    public static RenderJob Resolve(string nameOrPath, string? kernel, ImageSize? size, uint seed, TextWriter warnings)
+    {
+        Scene scene = LoadScene(nameOrPath, warnings);
+        string kernelName = KernelName(scene, kernel);
+        ImageSize chosen = size ?? new ImageSize(scene.DefaultWidth, scene.DefaultHeight);
+        return new RenderJob(nameOrPath, scene, kernelName, chosen.Width, chosen.Height, seed);
+    }
+
     /// <summary>
     /// The scene of that name or file; a name that is neither is a usage error (exit 2), an error in a
     /// scene file (exit 3) prints as "file:line: problem". The loader's warnings (harmless attributes it
     /// ignores) go to <paramref name="warnings"/>, one line each.
     /// </summary>
-    public static Scene LoadScene(string nameOrPath, TextWriter warnings)
+    private static Scene LoadScene(string nameOrPath, TextWriter warnings)
     {
         if (!IsBuiltIn(nameOrPath) && !File.Exists(nameOrPath))
             throw new CliException(ExitCodes.Usage,
@@ -43,7 +57,7 @@ internal static class SceneSetup
     }
 
     /// <summary>The registered name of the kernel to use: <paramref name="requested"/>, else the scene's (<see cref="RenderJob.KernelFor"/>).</summary>
-    public static string KernelName(Scene scene, string? requested)
+    private static string KernelName(Scene scene, string? requested)
     {
         try
         {
@@ -55,7 +69,7 @@ internal static class SceneSetup
         }
     }
 
-    /// <summary>Makes the kernel named <paramref name="name"/> (already checked by <see cref="KernelName"/>) for <paramref name="scene"/>.</summary>
+    /// <summary>Makes the kernel named <paramref name="name"/> (a job's, already checked by <see cref="Resolve"/>) for <paramref name="scene"/>.</summary>
     public static IKernel CreateKernel(string name, Scene scene)
     {
         try

@@ -6,9 +6,9 @@ namespace PathTracing.Rendering.Cli;
 
 /// <summary>
 /// <c>window</c>, also what the program does without arguments: opens the live window for lecture demos.
-/// The scene and kernel are checked here first, so a typo fails with the same messages and exit codes as
-/// <c>render</c>. Where no window can open, the window calls back to render the scene headless to
-/// <c>&lt;scene&gt;-&lt;kernel&gt;.png</c> in the current folder.
+/// The scene and kernel are resolved here first, once, so a typo fails with the same messages and exit codes as
+/// <c>render</c>, and the window and its fallback take the job as it is. Where no window can open, the window
+/// calls back to render the scene headless to <c>&lt;scene&gt;-&lt;kernel&gt;.png</c> in the current folder.
 /// </summary>
 internal static class WindowCommand
 {
@@ -43,16 +43,19 @@ internal static class WindowCommand
             result.GetValue(options.Seed))));
     }
 
-    public static int Execute(CliContext context, string sceneName, string? kernel, ImageSize? requestedSize, uint seed)
+    /// <summary>
+    /// Resolves the job and opens the window on it with <paramref name="openWindow"/> (<see cref="LiveWindow.Run"/>; a
+    /// test passes its own, to see what the window is given); returns the exit code.
+    /// </summary>
+    public static int Execute(CliContext context, string sceneName, string? kernel, ImageSize? requestedSize, uint seed,
+        Func<WindowOptions, int>? openWindow = null)
     {
-        Scene scene = SceneSetup.LoadScene(sceneName, context.Error);
-        string kernelName = SceneSetup.KernelName(scene, kernel);
-        ImageSize size = requestedSize ?? new ImageSize(scene.DefaultWidth, scene.DefaultHeight);
+        RenderJob job = SceneSetup.Resolve(sceneName, kernel, requestedSize, seed, context.Error);
         // The window's accumulators, or its headless fallback's, must fit as a render's would.
-        MemoryCheck.Check(size, requestedSize, sceneName);
-        string fallbackFile = $"{SceneSetup.SceneLabel(sceneName)}-{kernelName}.png";
-        int Fallback() => Cli.Guard(context, () => RenderCommand.Execute(context, new RenderRequest(
-            sceneName, kernelName, size, SamplesPerPixel: null, Time: null, SamplesPerFrame: 1, seed, Threads: null, Exposure: 1, fallbackFile)));
-        return LiveWindow.Run(new WindowOptions(sceneName, kernel, size.Width, size.Height, seed, Fallback, HeadlessOutput: fallbackFile));
+        MemoryCheck.Check(new ImageSize(job.Width, job.Height), requestedSize, sceneName);
+        string fallbackFile = $"{SceneSetup.SceneLabel(sceneName)}-{job.Kernel}.png";
+        int Fallback() => Cli.Guard(context, () => RenderCommand.Render(context, job, requestedSize, new RenderRequest(
+            SamplesPerPixel: null, Time: null, SamplesPerFrame: 1, Threads: null, Exposure: 1, fallbackFile)));
+        return (openWindow ?? LiveWindow.Run)(new WindowOptions(job, Fallback, HeadlessOutput: fallbackFile));
     }
 }

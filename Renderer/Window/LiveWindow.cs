@@ -1,5 +1,3 @@
-using PathTracing.Scenes;
-
 namespace PathTracing.Rendering.Window;
 
 /// <summary>
@@ -18,7 +16,7 @@ public static class LiveWindow
         using (session)
         using (host)
         {
-            Console.WriteLine($"{session.Scene.Name}: {session.KernelName} at {options.Width}x{options.Height}. Keys:");
+            Console.WriteLine($"{session.Scene.Name}: {session.KernelName} at {options.Job.Width}x{options.Job.Height}. Keys:");
             foreach (string line in KeyHelp.Lines()) Console.WriteLine(line);
             session.Start();
             while (host.Tick())
@@ -53,19 +51,19 @@ public static class LiveWindow
         host = null;
         // Checked before any OpenTK type runs: a failed OpenTK initializer would stay failed for the process.
         if (!DisplayProbe.CanOpenDisplay(out string why)) return Fallback(options, $"No display available ({why})");
+        RenderJob job = options.Job;
         try
         {
-            Scene scene = SceneLibrary.Load(options.Scene);
-            session = new LiveSession(scene, options.Kernel, options.Width, options.Height, options.Seed, options.ScreenshotFolder);
+            session = new LiveSession(job.Scene, job.Kernel, job.Width, job.Height, job.Seed, options.ScreenshotFolder);
         }
-        catch (Exception e) when (e is SceneLoadException or KeyNotFoundException or ArgumentException or InvalidOperationException)
+        catch (Exception e) when (e is KeyNotFoundException or ArgumentException or InvalidOperationException)
         {
             Console.Error.WriteLine($"error: {e.Message}");
             return 2;
         }
         try
         {
-            host = WindowHost.Open(session, options.Width, options.Height);
+            host = WindowHost.Open(session, job.Width, job.Height);
             return 0;
         }
         catch (Exception e) when (e is not OutOfMemoryException)

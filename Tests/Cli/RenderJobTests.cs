@@ -1,5 +1,6 @@
 using PathTracing.Kernels;
 using PathTracing.Rendering;
+using PathTracing.Rendering.Cli;
 using PathTracing.Rendering.Window;
 using PathTracing.Scenes;
 using PathTracing.Tests.Windows;
@@ -7,8 +8,9 @@ using PathTracing.Tests.Windows;
 namespace PathTracing.Tests.Cli;
 
 /// <summary>
-/// One way through: which kernel a scene renders with when none is named is one rule (<see cref="RenderJob.DefaultKernel"/>),
-/// which the command line and the window both follow.
+/// One way through: the command line resolves the scene and kernel once into a <see cref="RenderJob"/>, which the window
+/// and its headless fallback take as it is; which kernel a scene renders with when none is named is one rule
+/// (<see cref="RenderJob.DefaultKernel"/>), which the command line and the window both follow.
 /// </summary>
 public sealed class RenderJobTests
 {
@@ -25,6 +27,41 @@ public sealed class RenderJobTests
           <emitter type="constant"><rgb name="radiance" value="1, 1, 1"/></emitter>
         </scene>
         """;
+
+    /// <summary>
+    /// Each load of a scene file prints the file's warnings (here one, for the sensor's sample_border): the window
+    /// command printing it once, with the window opened and its fallback run, loaded the scene once.
+    /// </summary>
+    [Fact]
+    public void The_window_command_loads_its_scene_once_for_the_window_and_its_headless_fallback()
+    {
+        using var folder = new TemporaryFolder();
+        string label = $"load-once-{Guid.NewGuid():N}";
+        string file = folder.File($"{label}.xml");
+        File.WriteAllText(file, DirectScene.Replace("<sensor type=\"perspective\">",
+            "<sensor type=\"perspective\"><boolean name=\"sample_border\" value=\"true\"/>"));
+        var error = new StringWriter();
+        WindowOptions? given = null;
+        // The fallback writes <scene>-<kernel>.png in the current folder, as the program does without a display.
+        string png = $"{label}-method2.png";
+        int code;
+        try
+        {
+            code = WindowCommand.Execute(new CliContext(new StringWriter(), error), file, null, null, 1, options =>
+            {
+                given = options;
+                return options.HeadlessFallback();
+            });
+            Assert.True(File.Exists(png), error.ToString());
+        }
+        finally
+        {
+            File.Delete(png);
+        }
+        Assert.True(code == 0, error.ToString());
+        Assert.Equal(["warning: "], error.ToString().Split('\n').Where(l => l.Contains("sample_border")).Select(l => l[..9]));
+        Assert.Equal((file, "method2", 8, 6), (given!.Job.Scene.Source, given.Job.Kernel, given.Job.Width, given.Job.Height));
+    }
 
     [Fact]
     public void A_scene_renders_with_its_own_kernel_else_the_registrys_default()
