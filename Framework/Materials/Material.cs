@@ -1,4 +1,5 @@
 using System.Numerics;
+using System.Runtime.CompilerServices;
 
 namespace PathTracing;
 
@@ -58,7 +59,7 @@ public sealed class Material
     public float SurvivalProbability => MathF.Min(1f, Acceleration.FastMath.MaxComponent(albedo)); // SPEEDTRIX: the processor's max (docs/PERFORMANCE.md)
 
     /// <summary>Picks what the surface does for one uniform random number <paramref name="r"/> in [0, 1).</summary>
-    [System.Runtime.CompilerServices.MethodImpl(System.Runtime.CompilerServices.MethodImplOptions.AggressiveInlining)]
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
     public Lobe ChooseLobe(float r)
     {
         if (r < Reflectivity) return Lobe.Mirror;
