@@ -1,5 +1,4 @@
 using System.Numerics;
-using System.Runtime.CompilerServices;
 using static PathTracing.RTTools;
 
 namespace PathTracing.Kernels;
@@ -24,8 +23,7 @@ public class PathTracer(Scene scene) : Kernel(scene)
     public override Vector3 Sample(Ray ray, ref Rng rng) => Scene.MaxDepth == 0 ? BLACK : Sample(ref ray, ref rng, 0);
 
     /// <summary>The slides' <c>Sample(ray)</c>, for a path that has bounced <paramref name="depth"/> times.</summary>
-    [MethodImpl(MethodImplOptions.AggressiveInlining)] // SPEEDTRIX: the ray by ref, the recursion inlined (docs/PERFORMANCE.md, "Passing the ray")
-    protected Vector3 Sample(ref Ray ray, ref Rng rng, int depth)
+    protected Vector3 Sample(ref Ray ray, ref Rng rng, int depth) // SPEEDTRIX: the ray by ref (docs/PERFORMANCE.md, "Passing the ray")
     {
         // trace ray
         Scene.Intersect(ref ray);
