@@ -15,7 +15,8 @@ public class StudentPathTracer(Scene scene) : Kernel(scene)
     /// <summary>
     /// Slide 31's <c>Sample(ray)</c>. <c>Scene.Intersect(ref ray)</c> finds the hit (<c>ray.Hit</c>,
     /// <c>ray.I</c>, <c>ray.N</c>), <c>Scene.GetMaterial(ray)</c> its material, <c>Scene.Emittance(ray)</c>
-    /// a light's radiance. Start new rays at <c>I + R * EPSILON</c>. Recursion ends when a ray escapes or
+    /// a light's radiance. Start new rays at <c>I + R * EpsilonAt(I)</c> (the slide's EPSILON, grown with the
+    /// coordinates, as the framework's kernels do). Recursion ends when a ray escapes or
     /// finds a light; add a depth limit (say 64) as a safety net, or Russian roulette (slide 36).
     /// </summary>
     public override Vector3 Sample(Ray ray, ref Rng rng)
