@@ -1,7 +1,11 @@
 namespace PathTracing.Assignments.Grading;
 
 /// <summary>An exercise of the assignment: its number, title, the slides it follows and where its code lives.</summary>
-public sealed record Exercise(int Number, string Title, string Slides, string File);
+public sealed record Exercise(int Number, string Title, string Slides, string File)
+{
+    /// <summary>"slide 37" for one slide, "slides 13-16, 21" for more.</summary>
+    public string SlidesText => Slides.IndexOfAny([',', '-']) >= 0 ? $"slides {Slides}" : $"slide {Slides}";
+}
 
 /// <summary>
 /// One grader: it runs a part of a <see cref="Submission"/> with a seed and says whether it behaves as

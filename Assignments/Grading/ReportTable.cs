@@ -16,7 +16,7 @@ public static class ReportTable
             Exercise e = group.Key;
             int score = group.Sum(r => r.Score), max = group.Sum(r => r.MaxScore);
             string state = group.All(r => r.Status == CheckStatus.NotAttempted) ? "  (not attempted)" : "";
-            text.AppendLine(CultureInfo.InvariantCulture, $"Exercise {e.Number}: {e.Title} (slides {e.Slides})   {score,3} / {max,-3}{state}");
+            text.AppendLine(CultureInfo.InvariantCulture, $"Exercise {e.Number}: {e.Title} ({e.SlidesText})   {score,3} / {max,-3}{state}");
             text.AppendLine(CultureInfo.InvariantCulture, $"  Assignments/{e.File}");
             foreach (CheckResult r in group)
             {

@@ -1,4 +1,3 @@
-using System.Globalization;
 using System.Numerics;
 using MathNet.Numerics.Distributions;
 
@@ -66,7 +65,7 @@ public static class SamplingChecks
         return Normals.Select((N, i) => (N, directions[i]));
     }
 
-    private static string F(double v) => v.ToString("0.####", CultureInfo.InvariantCulture);
+    private static string F(double v) => Numbers.F(v);
 
     private static CheckOutcome UnitLength(HemisphereSampler sampler, uint seed)
     {
@@ -112,7 +111,7 @@ public static class SamplingChecks
             message += "Some normals get no wrong direction and others many: the direction is made around a fixed axis (+z?) and not turned " +
                 "to the hemisphere of N. Build it in a frame of N (RTTools.Basis / ToWorld) or flip it when Dot(R, N) < 0.";
         else
-            message += "Worst normal: " + belowPerNormal.MaxBy(b => b.Fraction).N + ".";
+            message += "Worst normal: " + Numbers.V(belowPerNormal.MaxBy(b => b.Fraction).N) + ".";
         return CheckOutcome.Fail(message);
     }
 
@@ -126,13 +125,27 @@ public static class SamplingChecks
         return (Math.Clamp(Vector3.Dot(d, N), -1, 1), phi);
     }
 
-    /// <summary>Sum over normals of the chi-square of counts in <paramref name="cells"/> equally likely cells; null if a direction is below the surface.</summary>
-    private static (double ChiSquare, int DegreesOfFreedom, double MeanCos)? ChiSquare(HemisphereSampler sampler, uint seed, int cells,
-        Func<double, double, int> cellOf)
+    /// <summary>
+    /// What the chi-square tests measured: the sum over normals, the mean cos(theta) over all directions, and the counts
+    /// around the normal whose counts are furthest from equal (what a failing check describes).
+    /// </summary>
+    private sealed record Cells(double ChiSquare, int DegreesOfFreedom, double MeanCos, Vector3 WorstNormal, long[] WorstCounts)
     {
-        double chi = 0, sumCos = 0;
+        /// <summary>The count of <paramref name="cell"/> around the worst normal over its expected count.</summary>
+        public double Share(int cell) => WorstCounts[cell] * (double)WorstCounts.Length / WorstCounts.Sum();
+
+        public int Fullest => Array.IndexOf(WorstCounts, WorstCounts.Max());
+        public int Emptiest => Array.IndexOf(WorstCounts, WorstCounts.Min());
+    }
+
+    /// <summary>Sum over normals of the chi-square of counts in <paramref name="cells"/> equally likely cells; null if a direction is below the surface.</summary>
+    private static Cells? ChiSquare(HemisphereSampler sampler, uint seed, int cells, Func<double, double, int> cellOf)
+    {
+        double chi = 0, sumCos = 0, worstChi = -1;
         int dof = 0;
         long total = 0;
+        Vector3 worstNormal = default;
+        long[] worstCounts = [];
         foreach ((Vector3 N, Vector3[] directions) in DrawAll(sampler, seed))
         {
             var counts = new long[cells];
@@ -144,21 +157,47 @@ public static class SamplingChecks
                 counts[Math.Clamp(cellOf(Math.Max(cosTheta, 0), phi), 0, cells - 1)]++;
             }
             double expected = (double)directions.Length / cells;
-            chi += counts.Sum(c => (c - expected) * (c - expected) / expected);
+            double chiHere = counts.Sum(c => (c - expected) * (c - expected) / expected);
+            chi += chiHere;
             dof += cells - 1;
             total += directions.Length;
+            if (chiHere > worstChi) (worstChi, worstNormal, worstCounts) = (chiHere, N, counts);
         }
-        return (chi, dof, sumCos / total);
+        return new Cells(chi, dof, sumCos / total, worstNormal, worstCounts);
     }
 
-    private static CheckOutcome Verdict(string what, (double ChiSquare, int DegreesOfFreedom, double MeanCos)? result, Func<double, string> diagnose)
+    /// <param name="describe">What the counts show, in the check's own terms (mean cos(theta), the fullest phi bin).</param>
+    /// <param name="diagnose">The likely mistake, from the mean cos(theta).</param>
+    private static CheckOutcome Verdict(string what, Cells? result, Func<Cells, string> describe, Func<double, string> diagnose)
     {
         if (result is not { } r)
             return CheckOutcome.Fail($"{what}: some directions point below the surface, so they are not on the hemisphere (see the hemisphere check)");
         double bound = ChiSquared.InvCDF(r.DegreesOfFreedom, 1 - ProbeTest.FalseFailureProbability);
         string statistics = $"chi^2 {F(r.ChiSquare)} with {r.DegreesOfFreedom} degrees of freedom, bound {F(bound)} (p = {ProbeTest.FalseFailureProbability:0e0})";
-        if (r.ChiSquare <= bound) return CheckOutcome.Pass($"{what}: {statistics}; mean cos(theta) {F(r.MeanCos)} (uniform: 0.5)");
-        return CheckOutcome.Fail($"{what}: the counts are far from equal ({statistics}); mean cos(theta) {F(r.MeanCos)}, uniform gives 0.5. {diagnose(r.MeanCos)}");
+        if (r.ChiSquare <= bound) return CheckOutcome.Pass($"{what}: {statistics}; {describe(r)}");
+        return CheckOutcome.Fail($"{what}: the counts are far from equal ({statistics}); {describe(r)}. {diagnose(r.MeanCos)}");
+    }
+
+    private static string MeanCos(Cells r) => $"mean cos(theta) {F(r.MeanCos)} (uniform: 0.5)";
+
+    private static string Degrees(double radians) => F(Math.Round(radians * 180 / Math.PI, 1));
+
+    private static string PhiBin(int bin, int bins) => $"phi {Degrees(2 * Math.PI * bin / bins)}-{Degrees(2 * Math.PI * (bin + 1) / bins)} degrees";
+
+    /// <summary>The phi bins around the worst normal: how full the fullest and the emptiest are, and where the fullest lies.</summary>
+    private static string PhiBins(Cells r)
+    {
+        int bins = r.WorstCounts.Length;
+        return $"around N = {Numbers.V(r.WorstNormal)} the phi bins hold from {Numbers.F(r.Share(r.Emptiest), 2)} to {Numbers.F(r.Share(r.Fullest), 2)} times their share " +
+            $"(uniform: 1; the fullest is {PhiBin(r.Fullest, bins)}, the emptiest {PhiBin(r.Emptiest, bins)})";
+    }
+
+    /// <summary>The fullest cell of equal solid angle around the worst normal, and the mean cos(theta).</summary>
+    private static string SolidAngleCells(Cells r)
+    {
+        int c = r.Fullest, ring = c / 12;
+        return $"{MeanCos(r)}; around N = {Numbers.V(r.WorstNormal)} the fullest cell (cos(theta) {Numbers.F(ring / 6.0, 2)}-{Numbers.F((ring + 1) / 6.0, 2)}, {PhiBin(c % 12, 12)}) " +
+            $"holds {Numbers.F(r.Share(c), 2)} times its share, the emptiest {Numbers.F(r.Share(r.Emptiest), 2)}";
     }
 
     private static string DiagnoseCos(double meanCos)
@@ -178,13 +217,13 @@ public static class SamplingChecks
         "or take phi = 2 pi r2 in a frame of N.";
 
     private static CheckOutcome CosThetaUniform(HemisphereSampler sampler, uint seed) =>
-        Verdict("cos(theta) in 20 bins", ChiSquare(sampler, seed, 20, (c, _) => (int)(c * 20)), DiagnoseCos);
+        Verdict("cos(theta) in 20 bins", ChiSquare(sampler, seed, 20, (c, _) => (int)(c * 20)), MeanCos, DiagnoseCos);
 
     private static CheckOutcome PhiUniform(HemisphereSampler sampler, uint seed) =>
-        Verdict("phi in 16 bins", ChiSquare(sampler, seed, 16, (_, p) => (int)(p / (2 * Math.PI) * 16)), _ => PhiDiagnosis);
+        Verdict("phi in 16 bins", ChiSquare(sampler, seed, 16, (_, p) => (int)(p / (2 * Math.PI) * 16)), PhiBins, _ => PhiDiagnosis);
 
     private static CheckOutcome EqualSolidAngle(HemisphereSampler sampler, uint seed) =>
         Verdict("6 x 12 cells of equal solid angle (cos(theta) by phi)",
             ChiSquare(sampler, seed, 72, (c, p) => Math.Min((int)(c * 6), 5) * 12 + Math.Min((int)(p / (2 * Math.PI) * 12), 11)),
-            meanCos => Math.Abs(meanCos - 0.5) < 0.01 ? PhiDiagnosis : DiagnoseCos(meanCos));
+            SolidAngleCells, meanCos => Math.Abs(meanCos - 0.5) < 0.01 ? PhiDiagnosis : DiagnoseCos(meanCos));
 }
