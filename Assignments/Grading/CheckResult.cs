@@ -14,12 +14,17 @@ public enum CheckStatus
     Failed,
     /// <summary>The code under test still throws <see cref="NotImplementedException"/>: 0 points, reported as skipped.</summary>
     NotAttempted,
+    /// <summary>Not run, because an earlier check of the same exercise ran out of time: 0 points.</summary>
+    Skipped,
 }
 
 /// <summary>One check's result: its status, the points earned and why.</summary>
 public sealed record CheckResult(Check Check, CheckStatus Status, int Score, string Message)
 {
     public int MaxScore => Check.Points;
+
+    /// <summary>True when the check failed because it ran out of time: the exercise's later checks are then skipped.</summary>
+    public bool TimedOut { get; init; }
 }
 
 /// <summary>All results of grading one submission with one seed.</summary>

@@ -35,27 +35,64 @@ public static class Graders
         ?? throw new KeyNotFoundException($"no check '{id}'; checks: {string.Join(", ", All.Select(c => c.Id))}");
 
     /// <summary>
-    /// How long one check may take before it fails as "endless": every check takes a few seconds at most, even in a
-    /// Debug build; a submission that loops for ever (a rejection sampler that never accepts, a path that never ends)
-    /// must not hang the grading.
+    /// How long one check of the reference may take (the reference is not timed against itself). Every other submission's
+    /// check gets <see cref="TimeLimitPolicy.Default"/>: 50 times the reference's own time for it, at least 10 s.
     /// </summary>
     public static readonly TimeSpan DefaultTimeLimit = TimeSpan.FromSeconds(60);
 
-    /// <summary>Runs one check on a submission, on its own thread, for at most <paramref name="timeLimit"/> (default <see cref="DefaultTimeLimit"/>).</summary>
-    public static CheckResult Run(Check check, Submission submission, uint seed, TimeSpan? timeLimit = null)
+    /// <summary>Runs one check on a submission for at most <paramref name="timeLimit"/> (always the same limit, whatever the reference takes).</summary>
+    public static CheckResult Run(Check check, Submission submission, uint seed, TimeSpan timeLimit) =>
+        Run(check, submission, seed, TimeLimitPolicy.Fixed(timeLimit));
+
+    /// <summary>
+    /// Runs one check on a submission, on its own thread, within the time <paramref name="policy"/> (default
+    /// <see cref="TimeLimitPolicy.Default"/>) gives it. When the time is up the check fails, and its measuring threads stop at
+    /// their next sample; a thread stuck inside one sample for ever is abandoned (a background thread: the report command
+    /// runs the checks in a worker process, which it ends, see Assignments/Grade).
+    /// </summary>
+    public static CheckResult Run(Check check, Submission submission, uint seed, TimeLimitPolicy? policy = null)
     {
+        TimeLimit limit = (policy ?? TimeLimitPolicy.Default).For(check, submission, seed);
+        using var cancel = new CancellationTokenSource();
+        var context = new CheckContext(cancel.Token);
         CheckResult? result = null;
-        var worker = new Thread(() => result = RunHere(check, submission, seed), 64 * 1024 * 1024)
+        var worker = new Thread(() =>
+        {
+            CheckContext.Enter(context);
+            result = RunHere(check, submission, seed);
+        }, Workers.StackBytes)
         {
             IsBackground = true,
             Name = $"grading {check.Id}",
         };
         worker.Start();
-        TimeSpan limit = timeLimit ?? DefaultTimeLimit;
-        if (!worker.Join(limit))
-            return new CheckResult(check, CheckStatus.Failed, 0,
-                $"the code under test ran for more than {limit.TotalSeconds:0} s: an endless loop, or a path that never ends (add a depth limit)?");
-        return result!;
+        if (worker.Join(limit.Duration)) return result!;
+        cancel.Cancel();
+        return new CheckResult(check, CheckStatus.Failed, 0, OutOfTime(limit, context)) { TimedOut = true };
+    }
+
+    /// <summary>
+    /// Why a check ran out of time, from what it did meanwhile: if no sample has finished for a third of the limit, the code
+    /// is stuck (an endless loop); if samples were still finishing, it is slow, and by how much at least.
+    /// </summary>
+    private static string OutOfTime(TimeLimit limit, CheckContext context)
+    {
+        TimeSpan idle = context.SinceLastProgress;
+        long done = context.SamplesDone, planned = context.SamplesPlanned;
+        string ran = $"the code under test was still running when this check's time was up, after {limit}";
+        if (done == 0 || idle >= limit.Duration / 3)
+            return $"{ran}, and no sample had finished for the last {Numbers.F(idle.TotalSeconds, 1)} s: an endless loop? (a loop whose " +
+                "condition never changes, a rejection loop that never accepts, a path that never ends: end paths with Russian roulette, " +
+                "slide 36, or a depth limit). The exercise's remaining checks are skipped.";
+        string pace = "";
+        if (limit.Reference is { } reference && planned > done)
+        {
+            double slower = limit.Duration / reference * planned / done;
+            pace = $" at least {Numbers.F(slower, 0)} times slower than the reference:";
+        }
+        return $"{ran}. It is not an endless loop: samples were still finishing ({done} of at least {planned}, the last " +
+            $"{Numbers.F(idle.TotalSeconds, 2)} s before the limit), but the code is{pace} too slow to grade. Do paths bounce thousands of " +
+            "times? End them with Russian roulette (slide 36) or a depth limit of about 64. The exercise's remaining checks are skipped.";
     }
 
     private static CheckResult RunHere(Check check, Submission submission, uint seed)
@@ -77,13 +114,29 @@ public static class Graders
         }
     }
 
-    /// <summary>Runs every check (or those of <paramref name="exercises"/>) on a submission.</summary>
-    public static GradeReport Grade(Submission submission, uint seed, IEnumerable<int>? exercises = null)
+    /// <summary>
+    /// Runs every check (or those of <paramref name="exercises"/>) on a submission. After a check that ran out of time, the
+    /// rest of its exercise is skipped: the same code would most likely loop again, and each wait would cost a time limit.
+    /// </summary>
+    public static GradeReport Grade(Submission submission, uint seed, IEnumerable<int>? exercises = null, TimeLimitPolicy? policy = null)
     {
         HashSet<int>? only = exercises?.ToHashSet();
-        var results = All.Where(c => only is null || only.Contains(c.Exercise.Number)).Select(c => Run(c, submission, seed)).ToList();
+        var results = new List<CheckResult>();
+        var timedOut = new Dictionary<Exercise, Check>();
+        foreach (Check check in All.Where(c => only is null || only.Contains(c.Exercise.Number)))
+        {
+            CheckResult result = timedOut.TryGetValue(check.Exercise, out Check? earlier)
+                ? SkippedAfterTimeOut(check, earlier)
+                : Run(check, submission, seed, policy);
+            if (result.TimedOut) timedOut[check.Exercise] = check;
+            results.Add(result);
+        }
         return new GradeReport(submission.Name, seed, results);
     }
+
+    /// <summary>The result of a check not run because <paramref name="earlier"/>, of the same exercise, ran out of time.</summary>
+    public static CheckResult SkippedAfterTimeOut(Check check, Check earlier) => new(check, CheckStatus.Skipped, 0,
+        $"skipped: an earlier check timed out ('{earlier.Name}'), so this exercise's code would most likely not finish here either");
 
     private static NotImplementedException? NotImplemented(Exception e) => e switch
     {

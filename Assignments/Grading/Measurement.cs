@@ -5,8 +5,8 @@ namespace PathTracing.Assignments.Grading;
 /// <summary>
 /// A kernel's estimates along each probe ray: per probe and channel the mean of a fixed number of
 /// samples and the variance of that mean, plus counts of samples no radiance can be (NaN, infinite,
-/// negative). Sample s of probe i draws from the stream (seed, s, i), so a measurement is the same on any
-/// number of threads.
+/// negative), and the rays each sample traced. Sample s of probe i draws from the stream (seed, s, i), so a
+/// measurement is the same on any number of threads.
 /// </summary>
 public sealed class Measurement
 {
@@ -14,33 +14,44 @@ public sealed class Measurement
     {
         Mean = new double[3 * probes];
         VarianceOfMean = new double[3 * probes];
+        RaysPerSample = new double[probes];
         SamplesPerProbe = samples;
     }
 
     /// <summary>Mean of probe i, channel c, at index 3 i + c.</summary>
     public double[] Mean { get; }
     public double[] VarianceOfMean { get; }
+    /// <summary>Per probe, the mean number of rays (<see cref="Scene.Intersect"/> and <see cref="Scene.IsOccluded"/> calls) a sample traced.</summary>
+    public double[] RaysPerSample { get; }
     public int SamplesPerProbe { get; }
     public long InvalidSamples { get; private set; }
     public long NegativeSamples { get; private set; }
     public long TotalSamples => (long)SamplesPerProbe * (Mean.Length / 3);
 
     /// <summary>Runs <paramref name="kernel"/> <paramref name="samples"/> times along each ray of <paramref name="rays"/>.</summary>
-    /// <remarks>NaN and infinite samples count as black in the mean (as the accumulator does) and are counted.</remarks>
+    /// <remarks>
+    /// NaN and infinite samples count as black in the mean (as the accumulator does) and are counted. Inside a check
+    /// (<see cref="CheckContext.Current"/>) each sample counts as progress, and the loop stops once the check ran out of time.
+    /// </remarks>
     public static Measurement Of(IKernel kernel, IReadOnlyList<Ray> rays, int samples, uint seed)
     {
         var m = new Measurement(rays.Count, samples);
         var invalid = new long[rays.Count];
         var negative = new long[rays.Count];
-        Parallel.For(0, rays.Count, i =>
+        CheckContext? context = CheckContext.Current;
+        context?.Plan((long)samples * rays.Count);
+        Workers.For(rays.Count, i =>
         {
             Span<double> sum = stackalloc double[3], squares = stackalloc double[3];
             sum.Clear();
             squares.Clear();
+            long raysBefore = RayCounter.OnThisThread;
             for (int s = 0; s < samples; s++)
             {
+                context?.ThrowIfCancelled();
                 var rng = new Rng(seed, (uint)s, (uint)i);
                 System.Numerics.Vector3 L = kernel.Sample(rays[i], ref rng);
+                context?.Done(1);
                 if (!float.IsFinite(L.X) || !float.IsFinite(L.Y) || !float.IsFinite(L.Z))
                 {
                     invalid[i]++;
@@ -54,6 +65,7 @@ public sealed class Measurement
                 squares[1] += (double)L.Y * L.Y;
                 squares[2] += (double)L.Z * L.Z;
             }
+            m.RaysPerSample[i] = (double)(RayCounter.OnThisThread - raysBefore) / samples;
             for (int c = 0; c < 3; c++)
             {
                 double mean = sum[c] / samples;

@@ -19,8 +19,8 @@ public static class ReferenceComparison
         Scene scene = makeScene();
         IKernel tested = submission(scene);
         IKernel correct = reference(scene);
-        Accumulator mine = FrameRenderer.Render(tested, scene.Camera, size, size, samplesPerPixel, seed);
-        Accumulator theirs = FrameRenderer.Render(correct, scene.Camera, size, size, samplesPerPixel, seed ^ 0x5EED5EEDu);
+        Accumulator mine = Render(tested, scene.Camera, size, samplesPerPixel, seed);
+        Accumulator theirs = Render(correct, scene.Camera, size, samplesPerPixel, seed ^ 0x5EED5EEDu);
         if (mine.InvalidSamples > 0)
             return CheckOutcome.Fail($"{what}: {mine.InvalidSamples} samples were NaN or infinite; radiance must be a finite colour");
         // Both renders are estimates with the same number of samples: the reference's variance is taken as the
@@ -34,5 +34,21 @@ public static class ReferenceComparison
             _ => "",
         };
         return CheckOutcome.Fail($"{what}: differs from the reference kernel ({result}).{energy}");
+    }
+
+    /// <summary>
+    /// <see cref="FrameRenderer.Render"/>'s frames, one sample per pixel each, inside the check's budget: every sample counts
+    /// as progress, and a check that ran out of time stops at its next row.
+    /// </summary>
+    private static Accumulator Render(IKernel kernel, Camera camera, int size, int samplesPerPixel, uint seed)
+    {
+        var accumulator = new Accumulator(size, size);
+        var settings = new RenderSettings { Seed = seed, SamplesPerFrame = 1 };
+        CheckContext? context = CheckContext.Current;
+        context?.Plan((long)size * size * samplesPerPixel);
+        IKernel observed = CheckContext.Observed(kernel);
+        for (int i = 0; i < samplesPerPixel; i++)
+            FrameRenderer.RenderFrame(observed, camera, accumulator, settings, context?.Cancellation ?? default);
+        return accumulator;
     }
 }

@@ -39,7 +39,19 @@ public static class SamplingChecks
     {
         var directions = new Vector3[SamplesPerNormal];
         var rng = new Rng(seed, 0x1E5u, (uint)normalIndex);
-        for (int i = 0; i < directions.Length; i++) directions[i] = sampler(N, ref rng);
+        CheckContext? context = CheckContext.Current;
+        context?.Plan(directions.Length);
+        for (int i = 0; i < directions.Length; i++)
+        {
+            // A look at the check's time every 256 directions: a direction takes nanoseconds, the look more than that.
+            if ((i & 255) == 0 && context is not null)
+            {
+                context.ThrowIfCancelled();
+                if (i > 0) context.Done(256);
+            }
+            directions[i] = sampler(N, ref rng);
+        }
+        context?.Done(((directions.Length - 1) & 255) + 1);
         return directions;
     }
 

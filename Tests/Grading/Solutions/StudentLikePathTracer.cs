@@ -29,9 +29,8 @@ public enum PathVariant
 /// The recursive path tracer of slides 31, 37 and 38 as a student writes it, with one of the usual mistakes
 /// (or a correct variation). Paths end when they leave the scene, find a light, or after 64 bounces.
 /// </summary>
-public sealed class StudentLikePathTracer(Scene scene, PathVariant variant) : Kernel(scene)
+public sealed class StudentLikePathTracer(Scene scene, PathVariant variant, int maxDepth = 64) : Kernel(scene)
 {
-    private const int MaxDepth = 64;
 
     public override Vector3 Sample(Ray ray, ref Rng rng) => Sample(ray, ref rng, 0);
 
@@ -41,7 +40,7 @@ public sealed class StudentLikePathTracer(Scene scene, PathVariant variant) : Ke
         if (!ray.Hit) return Scene.environment;
         Material material = Scene.GetMaterial(ray);
         if (material.isLight) return Scene.Emittance(ray);
-        if (depth >= MaxDepth) return BLACK;
+        if (depth >= maxDepth) return BLACK;
         Vector3 I = ray.I;
         Lobe lobe = variant switch
         {
