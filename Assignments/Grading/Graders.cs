@@ -1,3 +1,4 @@
+using System.Diagnostics;
 using System.Reflection;
 
 namespace PathTracing.Assignments.Grading;
@@ -110,7 +111,7 @@ public static class Graders
         {
             Exception inner = Innermost(e);
             return new CheckResult(check, CheckStatus.Failed, 0,
-                $"the code under test threw {inner.GetType().Name}: {inner.Message}{FirstFrame(inner)}");
+                $"the code under test threw {inner.GetType().Name}: {inner.Message}{WhereThrown(inner)}");
         }
     }
 
@@ -153,9 +154,52 @@ public static class Graders
         _ => e,
     };
 
-    private static string FirstFrame(Exception e)
+    /// <summary>
+    /// Where <paramref name="e"/> was thrown, in the terms of the code under test: its innermost frame that is neither the
+    /// framework's, the graders' nor .NET's ("in StudentMethod2.AreaLight, StudentMethod2.cs line 23"), and the framework
+    /// method it was inside when that is where the exception came from ("inside Scene.GetMaterial, which that line called").
+    /// A student's Release build has a pdb beside it, so the line is known.
+    /// </summary>
+    public static string WhereThrown(Exception e)
     {
-        string? line = e.StackTrace?.Split('\n').Select(l => l.Trim()).FirstOrDefault(l => l.Length > 0);
-        return line is null ? "" : $" ({line})";
+        StackFrame[] frames = new StackTrace(e, fNeedFileInfo: true).GetFrames();
+        if (frames.Length == 0) return "";
+        int own = Array.FindIndex(frames, f => IsCodeUnderTest(f.GetMethod()));
+        if (own < 0) return $" ({Describe(frames[0])})";
+        string where = $", in {Describe(frames[own])}";
+        // The framework method the exception came out of, if any (an inlined one, such as Scene.GetMaterial, has no frame).
+        int framework = Array.FindIndex(frames, 0, own, f => f.GetMethod()?.DeclaringType?.Assembly == typeof(Scene).Assembly);
+        return framework < 0 ? where : $"{where}, inside {Name(frames[framework].GetMethod())}, which that line called";
+    }
+
+    private static readonly Assembly[] NotUnderTest = [typeof(Scene).Assembly, typeof(Scenes.SceneLibrary).Assembly, typeof(Graders).Assembly];
+
+    private static bool IsCodeUnderTest(MethodBase? method)
+    {
+        Assembly? assembly = method?.DeclaringType?.Assembly;
+        if (assembly is null || NotUnderTest.Contains(assembly)) return false;
+        string name = assembly.GetName().Name ?? "";
+        return !(name.StartsWith("System", StringComparison.Ordinal) || name.StartsWith("Microsoft", StringComparison.Ordinal) ||
+            name.StartsWith("xunit", StringComparison.Ordinal));
+    }
+
+    /// <summary>"StudentMethod2.AreaLight, StudentMethod2.cs line 23" (the file and line when the pdb gives them).</summary>
+    private static string Describe(StackFrame frame)
+    {
+        string method = Name(frame.GetMethod());
+        string? file = frame.GetFileName();
+        int line = frame.GetFileLineNumber();
+        return file is null || line == 0 ? method : $"{method}, {Path.GetFileName(file)} line {line}";
+    }
+
+    /// <summary>The type and method as written in the source, not as compiled: a lambda's or a local function's enclosing names.</summary>
+    private static string Name(MethodBase? method)
+    {
+        if (method is null) return "an unknown method";
+        Type? type = method.DeclaringType;
+        while (type is { DeclaringType: not null } && type.Name.StartsWith('<')) type = type.DeclaringType;
+        string name = method.Name;
+        if (name.StartsWith('<') && name.IndexOf('>') is > 1 and int end) name = name[1..end];
+        return $"{type?.Name}.{name}";
     }
 }

@@ -51,6 +51,8 @@ public sealed class NotAttemptedTests
         GradeReport report = Graders.Grade(crashing, 1, [2]);
         Assert.All(report.Results, r => Assert.Equal(CheckStatus.Failed, r.Status));
         Assert.All(report.Results, r => Assert.Contains("IndexOutOfRangeException: index 7", r.Message));
+        // The student's file and line, not the framework's or the graders'.
+        Assert.All(report.Results, r => Assert.Contains("in Crashing.Sample, NotAttemptedTests.cs line", r.Message));
     }
 
     private static volatile bool stopLooping;

@@ -56,6 +56,8 @@ public static class Catalogue
         new("path tracer: forgets the albedo", Graders.PathTracer, Path("PT no albedo", PathVariant.NoAlbedo), "albedo is missing"),
         new("path tracer: forgets the 2 pi", Graders.PathTracer, Path("PT no 2 pi", PathVariant.NoTwoPi), "1/(2 pi)"),
         new("path tracer: forgets cos(theta_i)", Graders.PathTracer, Path("PT no cos", PathVariant.NoCosI), "cos(theta_i)"),
+        new("path tracer: reads the material before testing ray.Hit (an exception, named at the student's line)", Graders.PathTracer,
+            Path("PT material first", PathVariant.MaterialBeforeHit), "in StudentLikePathTracer.Sample, StudentLikePathTracer.cs line"),
         new("mirror: ignores its tint", Graders.Mirrors, Path("mirror untinted", PathVariant.MirrorIgnoresTint), "tint"),
         new("mirror: a half mirror is a full mirror", Graders.Mirrors, Path("half mirror full", PathVariant.HalfMirrorAsFullMirror), "full mirror"),
         new("mirror: a half mirror is diffuse", Graders.Mirrors, Path("half mirror diffuse", PathVariant.HalfMirrorAsDiffuse), "treated as diffuse"),

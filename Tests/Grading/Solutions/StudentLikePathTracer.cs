@@ -23,6 +23,8 @@ public enum PathVariant
     FresnelIndicesSwapped,
     /// <summary>Chooses reflection with probability R and then also weights it by R (refraction by 1 - R).</summary>
     GlassWeightsByFresnel,
+    /// <summary>Reads the material before testing ray.Hit: Scene.GetMaterial throws for a ray that left the scene (objIdx -1).</summary>
+    MaterialBeforeHit,
 }
 
 /// <summary>
@@ -37,8 +39,9 @@ public sealed class StudentLikePathTracer(Scene scene, PathVariant variant, int 
     private Vector3 Sample(Ray ray, ref Rng rng, int depth)
     {
         Scene.Intersect(ref ray);
+        Material? early = variant == PathVariant.MaterialBeforeHit ? Scene.GetMaterial(ray) : null;
         if (!ray.Hit) return Scene.environment;
-        Material material = Scene.GetMaterial(ray);
+        Material material = early ?? Scene.GetMaterial(ray);
         if (material.isLight) return Scene.Emittance(ray);
         if (depth >= maxDepth) return BLACK;
         Vector3 I = ray.I;
