@@ -1,3 +1,6 @@
+using System.Numerics;
+using PathTracing.Kernels;
+
 namespace PathTracing.Assignments;
 
 /// <summary>
@@ -5,3 +8,23 @@ namespace PathTracing.Assignments;
 /// <c>KernelRegistry.AddAssembly(typeof(AssignmentsAssembly).Assembly)</c> before the first kernel lookup.
 /// </summary>
 public static class AssignmentsAssembly;
+
+/// <summary>
+/// What the graders call in the six exercise files, written out here so that a submission that renamed a class or changed
+/// a signature fails to compile with a message that says so, instead of failing every check at run time. (Not a file to edit.)
+/// </summary>
+internal static class GradedSignatures
+{
+    internal delegate Vector3 HemisphereSampler(Vector3 N, ref Rng rng);
+
+    internal static readonly HemisphereSampler DiffuseReflection = StudentSampling.DiffuseReflection;
+
+    internal static readonly Func<Scene, IKernel>[] Kernels =
+    [
+        scene => new StudentMethod1(scene),
+        scene => new StudentMethod2(scene),
+        scene => new StudentPathTracer(scene),
+        scene => new StudentMirrorPathTracer(scene),
+        scene => new StudentGlassPathTracer(scene),
+    ];
+}

@@ -6,7 +6,8 @@ namespace PathTracing.Assignments.Grade;
 
 /// <summary>
 /// <c>dotnet run -c Release --project Assignments/Grade -- [--student | --reference] [--out results.json] [--seed N] [--seeds N] [--exercise N]...</c>
-/// grades a submission: a table per exercise on the console, and Gradescope's results.json with --out.
+/// grades a submission: a table per exercise on the console, and Gradescope's results.json with --out. The checks run in
+/// a worker process (<see cref="Supervisor"/>), so that a submission that loops or crashes cannot stop the grading.
 /// </summary>
 internal static class Program
 {
@@ -18,6 +19,16 @@ internal static class Program
           --seed N           the seed of every random stream (default 1)
           --seeds N          robustness: grade with seeds seed .. seed+N-1 and print how often each check passed
           --exercise N       grade only exercise N (1-6); may be repeated
+          --time-floor S     the shortest time limit of a check, in seconds (default 10; a check may take 50 times
+                             what the reference takes for it, but at least this)
+          --time-factor F    a check may take F times what the reference takes for it (default 50)
+          --in-process       grade in this process, not in a worker process (a submission that loops keeps a core busy)
+          --autograde        Gradescope's autograder (Assignments/Gradescope/run_autograder calls it): build and grade the
+                             six files found in --submission DIR, write results.json to --results FILE, always
+          --submission DIR   with --autograde: the student's files, in any folders (default /autograder/submission)
+          --results FILE     with --autograde: where results.json goes (default /autograder/results/results.json)
+          --framework DIR    with --autograde: the framework's root, built (default: found above this program)
+          --configuration C  with --autograde: the configuration it was built in (default Release)
           --help             this text
         """;
 
@@ -43,9 +54,15 @@ internal static class Program
     private static int Run(string[] args)
     {
         Submission? submission = null;
-        string? output = null;
+        string? output = null, workerFile = null;
         uint seed = 1;
         int seeds = 0;
+        bool inProcess = false, autograde = false;
+        string submissionFolder = "/autograder/submission", resultsFile = "/autograder/results/results.json";
+        string? framework = null;
+        string configuration = "Release";
+        TimeSpan floor = TimeLimitPolicy.Default.Floor;
+        double factor = TimeLimitPolicy.Default.Factor;
         var exercises = new List<int>();
         for (int i = 0; i < args.Length; i++)
         {
@@ -62,38 +79,53 @@ internal static class Program
                     if (e > Graders.Exercises.Count) throw new ArgumentException($"--exercise {e}: there are exercises 1 to {Graders.Exercises.Count}");
                     exercises.Add((int)e);
                     break;
+                case "--time-floor": floor = TimeSpan.FromSeconds(ParsePositive("--time-floor", Value())); break;
+                case "--time-factor": factor = ParsePositive("--time-factor", Value()); break;
+                case "--in-process": inProcess = true; break;
+                case "--worker": workerFile = Value(); break;
+                case "--autograde": autograde = true; break;
+                case "--submission": submissionFolder = Value(); break;
+                case "--results": resultsFile = Value(); break;
+                case "--framework": framework = Value(); break;
+                case "--configuration": configuration = Value(); break;
                 case "--help" or "-h":
                     Console.WriteLine(Usage);
                     return 0;
                 default: throw new ArgumentException($"unknown option '{args[i]}'");
             }
         }
+        var policy = new TimeLimitPolicy(floor, factor);
+        if (autograde) return Autograder.Run(submissionFolder, resultsFile, framework ?? Autograder.FindFramework(), configuration, seed, policy);
         submission ??= Submission.FromEnvironment();
         IEnumerable<int>? only = exercises.Count > 0 ? exercises : null;
+        if (workerFile is not null)
+            return Worker.Run(workerFile, submission, seed, only?.ToArray() ?? Graders.Exercises.Select(e => e.Number).ToArray(), policy);
         if (seeds > 0)
         {
             if (output is not null) throw new ArgumentException("--out writes one grading; it cannot be combined with --seeds");
-            return Robustness(submission, seed, seeds, only);
+            return Robustness(submission, seed, seeds, only, policy);
         }
         if (output is not null && Path.GetDirectoryName(Path.GetFullPath(output)) is { } folder && !Directory.Exists(folder))
             throw new IOException($"cannot write '{output}': folder '{folder}' does not exist");
         var clock = Stopwatch.StartNew();
-        GradeReport report = Graders.Grade(submission, seed, only);
+        GradeReport report = inProcess
+            ? Graders.Grade(submission, seed, only, policy)
+            : new Supervisor(WorkerCommand.ThisProgram(), submission.Name, seed, policy).Grade(only);
         Console.Write(ReportTable.Format(report));
         Console.WriteLine(string.Create(CultureInfo.InvariantCulture, $"graded in {clock.Elapsed.TotalSeconds:F1} s"));
         if (output is not null)
         {
-            GradescopeResults.Write(report, output);
+            GradescopeResults.Write(report, output, clock.Elapsed);
             Console.WriteLine($"wrote {output}");
         }
         return 0;
     }
 
-    private static int Robustness(Submission submission, uint firstSeed, int seeds, IEnumerable<int>? only)
+    private static int Robustness(Submission submission, uint firstSeed, int seeds, IEnumerable<int>? only, TimeLimitPolicy policy)
     {
         var reports = new List<GradeReport>();
         var clock = Stopwatch.StartNew();
-        for (int k = 0; k < seeds; k++) reports.Add(Graders.Grade(submission, firstSeed + (uint)k, only));
+        for (int k = 0; k < seeds; k++) reports.Add(Graders.Grade(submission, firstSeed + (uint)k, only, policy));
         Console.WriteLine($"Grading the {submission.Name} submission with seeds {firstSeed} .. {firstSeed + seeds - 1}:");
         for (int c = 0; c < reports[0].Results.Count; c++)
         {
@@ -106,6 +138,13 @@ internal static class Program
         Console.WriteLine($"score: min {scores.Min()}, max {scores.Max()} of {reports[0].MaxScore}");
         Console.WriteLine(string.Create(CultureInfo.InvariantCulture, $"graded {seeds} times in {clock.Elapsed.TotalSeconds:F1} s"));
         return 0;
+    }
+
+    private static double ParsePositive(string option, string text)
+    {
+        if (!double.TryParse(text, NumberStyles.Float, CultureInfo.InvariantCulture, out double value) || !(value > 0) || value > 3600)
+            throw new ArgumentException($"{option} '{text}': expected a number above 0 and at most 3600");
+        return value;
     }
 
     private static uint ParseUInt(string option, string text, uint minimum = 0)

@@ -87,7 +87,7 @@ public sealed class NotAttemptedTests
         string path = Path.Combine(Path.GetTempPath(), $"results-{Guid.NewGuid():N}.json");
         try
         {
-            GradescopeResults.Write(report, path);
+            GradescopeResults.Write(report, path, TimeSpan.FromSeconds(2.5));
             using JsonDocument json = JsonDocument.Parse(File.ReadAllText(path));
             JsonElement root = json.RootElement;
             JsonElement[] tests = root.GetProperty("tests").EnumerateArray().ToArray();
@@ -97,6 +97,13 @@ public sealed class NotAttemptedTests
             Assert.Equal(35, tests.Sum(t => t.GetProperty("max_score").GetInt32()));
             Assert.All(tests, t => Assert.False(string.IsNullOrWhiteSpace(t.GetProperty("name").GetString())));
             Assert.Contains(tests, t => t.GetProperty("output").GetString()!.StartsWith("not attempted", StringComparison.Ordinal));
+            // Gradescope's optional fields, set on purpose: the tests visible at once, the autograder's own output hidden.
+            Assert.Equal(3, root.GetProperty("execution_time").GetInt32());
+            Assert.Equal("visible", root.GetProperty("visibility").GetString());
+            Assert.Equal("hidden", root.GetProperty("stdout_visibility").GetString());
+            Assert.All(tests, t => Assert.Equal("visible", t.GetProperty("visibility").GetString()));
+            Assert.All(tests, t => Assert.Contains(t.GetProperty("status").GetString(), new[] { "passed", "failed" }));
+            Assert.Equal("5.1", tests[0].GetProperty("number").GetString());
         }
         finally
         {
