@@ -37,9 +37,9 @@ public static class GlassChecks
         };
         probes.WithFactor(0, "no light comes through: the rays never leave the glass towards the light (always reflecting? indices swapped, " +
             "so that entering the glass looks like total internal reflection?)");
-        foreach (Ray ray in GradingScenes.PixelCentres(scene, 8, 8))
+        foreach (Pixel pixel in GradingScenes.Pixels(scene, 8, 8))
         {
-            Ray hit = GradingScenes.Traced(scene, ray);
+            Ray hit = pixel.Hit;
             if (!hit.Hit || hit.backFacing || scene.GetMaterial(hit).refractivity < 1) continue;
             float cosI = -Vector3.Dot(hit.D, hit.N);
             float R = Fresnel(cosI, 1, n);
@@ -47,7 +47,7 @@ public static class GlassChecks
             float swappedIn = Fresnel(cosI, n, 1), swappedOut = Fresnel(cosT, 1, n);
             float swapped = (1 - swappedIn) * (1 - swappedOut) / (1 - swappedOut * swappedOut);
             float weighted = MathF.Pow(1 - R, 4) / (1 - MathF.Pow(R, 4));
-            probes.Add(ray, (1 - R) / (1 + R) * light, light, swapped * light, weighted * light);
+            probes.Add(pixel, (1 - R) / (1 + R) * light, light, swapped * light, weighted * light);
         }
         return ProbeTest.Run(s.Glass(scene), probes, 400, seed, $"glass slab (ior {n}) at {degrees} degrees in front of a light");
     }

@@ -195,12 +195,27 @@ public static class GradingScenes
     }
 
     /// <summary>The primary rays through the centres of a <paramref name="width"/> x <paramref name="height"/> grid over the scene's camera.</summary>
-    public static IEnumerable<Ray> PixelCentres(Scene scene, int width, int height)
+    public static IEnumerable<Ray> PixelCentres(Scene scene, int width, int height) => Pixels(scene, width, height).Select(p => p.Ray);
+
+    /// <summary>
+    /// The pixels of a <paramref name="width"/> x <paramref name="height"/> image of the scene, row by row from the top: each
+    /// with the primary ray through its centre, where that ray hits, and what it sees, for messages.
+    /// </summary>
+    public static IEnumerable<Pixel> Pixels(Scene scene, int width, int height)
     {
+        scene.Prepare();
         CameraView view = scene.Camera.ForImage(width, height);
         for (int y = 0; y < height; y++)
+        {
             for (int x = 0; x < width; x++)
-                yield return view.Generate(x + 0.5f, y + 0.5f);
+            {
+                Ray ray = view.Generate(x + 0.5f, y + 0.5f);
+                Ray hit = Traced(scene, ray);
+                string sees = !hit.Hit ? (scene.HasEnvironment ? "the sky" : "nothing (the black background)")
+                    : $"the {scene.Objects[hit.objIdx].Name}{(hit.backFacing ? " from behind" : "")}";
+                yield return new Pixel(ray, hit, x, y, width, height, sees);
+            }
+        }
     }
 
     /// <summary>The ray after <see cref="Scene.Intersect"/>: where it hits, if anywhere.</summary>
@@ -209,4 +224,11 @@ public static class GradingScenes
         scene.Prepare().Intersect(ref ray);
         return ray;
     }
+}
+
+/// <summary>A pixel of a grading image: its primary ray, that ray after <see cref="Scene.Intersect"/>, and what it sees.</summary>
+public readonly record struct Pixel(Ray Ray, Ray Hit, int X, int Y, int Width, int Height, string Sees)
+{
+    /// <summary>"pixel (3, 5) of 12 x 12 (from the top left), which sees the floor".</summary>
+    public override string ToString() => $"pixel ({X}, {Y}) of {Width} x {Height} (from the top left), which sees {Sees}";
 }

@@ -34,15 +34,35 @@ public static class KernelProbes
         var mistakes = FurnaceMistakes(albedo);
         var set = new ProbeSet(mistakes.Select(m => m.Message).ToArray());
         Vector3 sky = scene.environment;
-        foreach (Ray ray in GradingScenes.PixelCentres(scene, grid, grid))
+        var onSphere = new List<int>();
+        foreach (Pixel pixel in GradingScenes.Pixels(scene, grid, grid))
         {
-            Ray hit = GradingScenes.Traced(scene, ray);
-            if (!hit.Hit)
-                set.Add(ray, sky, mistakes.Select(_ => sky).ToArray());
-            else
-                set.Add(ray, albedo * sky, mistakes.Select(m => m.Factor * albedo * sky).ToArray());
+            if (!pixel.Hit.Hit)
+            {
+                set.Add(pixel, sky, mistakes.Select(_ => sky).ToArray());
+                continue;
+            }
+            onSphere.Add(set.Count);
+            set.Add(pixel, albedo * sky, mistakes.Select(m => m.Factor * albedo * sky).ToArray());
         }
+        set.Explain(m => RouletteNotDivided(set, m, onSphere));
         return set;
+    }
+
+    /// <summary>
+    /// Read from the rays: a path that reaches the furnace's sphere needs one more ray, to the sky. When only a fraction q of
+    /// the paths traced it (1 + q rays per sample) and the sphere came out q times its albedo, the paths that were ended at
+    /// random (Russian roulette) were not made up for: the survivors must be divided by their survival probability.
+    /// </summary>
+    private static string? RouletteNotDivided(ProbeSet set, Measurement m, IReadOnlyList<int> onSphere)
+    {
+        double continued = set.RaysPerSample(m, onSphere) - 1, ratio = set.Ratio(m, onSphere);
+        if (!(continued < 0.98) || Math.Abs(ratio - continued) > 0.03) return null;
+        string Percent(double v) => Numbers.F(100 * v, 0) + "%";
+        return $"Only {Percent(continued)} of the paths that reached the sphere went on to the sky after it (the rest ended there, at random: " +
+            $"Russian roulette, slide 36), and the sphere came out {Numbers.F(ratio, 3)} times its albedo: the paths that ended were not made up for. " +
+            "A path that survives with probability p must be divided by its survival probability (weight / p), so that the survivors carry " +
+            "the light of the paths that ended.";
     }
 
     /// <summary>
@@ -52,7 +72,7 @@ public static class KernelProbes
     {
         var set = new ProbeSet { Hint = hint };
         set.WithFactor(0, "no light at all: paths never reach the sky");
-        foreach (Ray ray in GradingScenes.PixelCentres(scene, grid, grid)) set.Add(ray, Vector3.One);
+        foreach (Pixel pixel in GradingScenes.Pixels(scene, grid, grid)) set.Add(pixel, Vector3.One);
         return set;
     }
 
@@ -73,7 +93,12 @@ public static class KernelProbes
             "the 1 / dist^2 of the solid angle is missing: solidAngle = cos(theta_o) * LIGHTAREA / (dist * dist) (slides 19 and 22)",
         };
         if (occluded) messages.Add("shadows are missing: the visibility V(p, p') is never tested (trace a shadow ray with Scene.IsOccluded, slide 22)");
-        if (method2) messages.Add("the light's area is missing: a point uniform on a light has density 1 / LIGHTAREA, so solidAngle = cos(theta_o) * LIGHTAREA / dist^2 (slide 22)");
+        if (method2)
+        {
+            messages.Add("the light's area is missing: a point uniform on a light has density 1 / LIGHTAREA, so solidAngle = cos(theta_o) * LIGHTAREA / dist^2 (slide 22)");
+            messages.Add("the solid angle is divided by dist, not by dist^2: a light looks smaller with the square of its distance, " +
+                "solidAngle = cos(theta_o) * LIGHTAREA / (dist * dist) (slides 19 and 22)");
+        }
         var set = new ProbeSet(messages.ToArray())
         {
             HintWhenTooDark = method2
@@ -83,10 +108,14 @@ public static class KernelProbes
         };
         set.WithFactor(PI, "radiance is about pi times too large: the diffuse BRDF is albedo / pi (slide 9), and the 1/pi is missing");
         set.WithFactor(INVPI, "radiance is about 1/pi of the expected value: divided by pi once too often");
+        // The floor's probes that light reaches: on them slide 22 traces a shadow ray for (nearly) every sample.
+        var reached = new List<int>();
         set.WithFactor(0, method2
-            ? "no light arrives at all: every shadow ray is blocked. Is it shortened to dist - 2 * EPSILON (else it hits the light itself), " +
-                "and does it start at I + EPSILON * L (else it hits the floor it starts on)?"
-            : "no light arrives at all: the hemisphere rays never find the light");
+            ? m => NoShadowRays(set, m, reached) is not null ? null
+                : "no light arrives at all: every shadow ray is blocked. Is it shortened to dist - 2 * EPSILON (else it hits the light itself), " +
+                    "and does it start at I + EPSILON * L (else it hits the floor it starts on)?"
+            : _ => "no light arrives at all: the hemisphere rays never find the light");
+        if (method2) set.Explain(m => NoShadowRays(set, m, reached));
         if (method2)
         {
             if (lights > 1)
@@ -99,9 +128,9 @@ public static class KernelProbes
                 "the hemisphere's solid angle (density 1/(2 pi), slide 16)");
             set.WithFactor(TWOPI, "radiance is about 2 pi times too large: the 2 pi is applied twice");
         }
-        foreach (Ray ray in GradingScenes.PixelCentres(scene, grid, grid))
+        foreach (Pixel pixel in GradingScenes.Pixels(scene, grid, grid))
         {
-            Ray hit = GradingScenes.Traced(scene, ray);
+            Ray hit = pixel.Hit;
             if (!hit.Hit || scene.Objects[hit.objIdx].Name != "floor") continue;
             DirectLightIntegral.Terms t = DirectLightIntegral.At(scene, hit.I, hit.N, scene.GetMaterial(hit).albedo, lit.Lights);
             if (t.VisibleFraction > 1e-9 && t.VisibleFraction < 1 - 1e-9) continue;
@@ -113,9 +142,26 @@ public static class KernelProbes
                 foreach (QuadLight light in lit.Lights)
                     noArea += DirectLightIntegral.At(scene, hit.I, hit.N, scene.GetMaterial(hit).albedo, [light]).Correct / light.Area;
                 alternatives.Add(noArea);
+                alternatives.Add(t.DistanceNotSquared);
             }
-            set.Add(ray, t.Correct, alternatives.ToArray());
+            if (Luminance(t.Correct) > 1e-6) reached.Add(set.Count);
+            set.Add(pixel, t.Correct, alternatives.ToArray());
         }
         return set;
+    }
+
+    /// <summary>
+    /// Read from the rays Method 2's samples traced: on the probes light reaches, how many traced nothing but the camera's ray,
+    /// so that every sample returned before its shadow ray (at the test of the cosines), and what that means; null when few did.
+    /// </summary>
+    private static string? NoShadowRays(ProbeSet set, Measurement m, IReadOnlyList<int> lit)
+    {
+        int[] untraced = lit.Where(i => m.RaysPerSample[i] < 1.02).ToArray();
+        if (lit.Count == 0 || untraced.Length < lit.Count / 4.0) return null;
+        return $"On {untraced.Length} of the {lit.Count} pixels the light reaches, no shadow ray was traced at all " +
+            $"({set.RaysPerSample(m, untraced).ToString("0.00", System.Globalization.CultureInfo.InvariantCulture)} rays per sample there: the camera's alone, where slide 22 traces a shadow ray " +
+            "towards every point of the light that the surface faces). So every sample there returned before its shadow ray, at the test " +
+            "if ((cos_o <= 0) || (cos_i <= 0)): check the sign of cos_o = Dot(-L, lightNormal), with L from the surface to the light. " +
+            "A light that faces the surface has its normal against L, so -L runs along it and cos_o is positive.";
     }
 }

@@ -15,12 +15,15 @@ public sealed class Measurement
         Mean = new double[3 * probes];
         VarianceOfMean = new double[3 * probes];
         RaysPerSample = new double[probes];
+        LuminanceVarianceOfMean = new double[probes];
         SamplesPerProbe = samples;
     }
 
     /// <summary>Mean of probe i, channel c, at index 3 i + c.</summary>
     public double[] Mean { get; }
     public double[] VarianceOfMean { get; }
+    /// <summary>Per probe, the variance of the mean of the samples' luminance (the channels' variances and their covariances together).</summary>
+    public double[] LuminanceVarianceOfMean { get; }
     /// <summary>Per probe, the mean number of rays (<see cref="Scene.Intersect"/> and <see cref="Scene.IsOccluded"/> calls) a sample traced.</summary>
     public double[] RaysPerSample { get; }
     public int SamplesPerProbe { get; }
@@ -43,6 +46,7 @@ public sealed class Measurement
         Workers.For(rays.Count, i =>
         {
             Span<double> sum = stackalloc double[3], squares = stackalloc double[3];
+            double luminance = 0, luminanceSquares = 0;
             sum.Clear();
             squares.Clear();
             long raysBefore = RayCounter.OnThisThread;
@@ -64,8 +68,13 @@ public sealed class Measurement
                 squares[0] += (double)L.X * L.X;
                 squares[1] += (double)L.Y * L.Y;
                 squares[2] += (double)L.Z * L.Z;
+                double y = RTTools.Luminance(L.X, L.Y, L.Z);
+                luminance += y;
+                luminanceSquares += y * y;
             }
             m.RaysPerSample[i] = (double)(RayCounter.OnThisThread - raysBefore) / samples;
+            double meanLuminance = luminance / samples;
+            m.LuminanceVarianceOfMean[i] = samples > 1 ? Math.Max(0, (luminanceSquares - samples * meanLuminance * meanLuminance) / (samples - 1)) / samples : 0;
             for (int c = 0; c < 3; c++)
             {
                 double mean = sum[c] / samples;

@@ -16,11 +16,10 @@ public static class MirrorChecks
         {
             Scene scene = GradingScenes.MirrorSphereUnderSky();
             var probes = new ProbeSet("the mirror's tint is ignored: a red mirror reflects only red light, return material.albedo * Sample(r) (slide 37)");
-            foreach (Ray ray in GradingScenes.PixelCentres(scene, 10, 10))
+            foreach (Pixel pixel in GradingScenes.Pixels(scene, 10, 10))
             {
-                Ray hit = GradingScenes.Traced(scene, ray);
-                if (hit.Hit) probes.Add(ray, GradingScenes.MirrorTint, Vector3.One);
-                else probes.Add(ray, Vector3.One, Vector3.One);
+                if (pixel.Hit.Hit) probes.Add(pixel, GradingScenes.MirrorTint, Vector3.One);
+                else probes.Add(pixel, Vector3.One, Vector3.One);
             }
             probes.WithFactor(0, "the mirror reflects nothing: does the reflected ray start at I + R * EPSILON, and is R = Reflect(D, N)?");
             return ProbeTest.Run(s.Mirrors(scene), probes, 50, seed, "mirror sphere under a sky of 1");
@@ -44,13 +43,13 @@ public static class MirrorChecks
             "the mirror's tint is ignored: a red mirror reflects only red light, return material.albedo * Sample(r) (slide 37)",
             "the mirror is treated as a diffuse surface: a mirror continues in the fixed direction Reflect(D, N) (slide 37)");
         probes.WithFactor(0, "the mirror shows no light: does the reflected ray start at I + R * EPSILON, and is R = Reflect(D, N) = D - 2 (D.N) N?");
-        foreach (Ray ray in GradingScenes.PixelCentres(scene, 10, 10))
+        foreach (Pixel pixel in GradingScenes.Pixels(scene, 10, 10))
         {
-            Ray hit = GradingScenes.Traced(scene, ray);
+            Ray hit = pixel.Hit;
             if (!hit.Hit || !scene.GetMaterial(hit).isMirror || hit.backFacing) continue;
             Vector3 seen = Mirrored(scene, hit);
             Vector3 diffuse = DirectLightIntegral.At(scene, hit.I, hit.N, GradingScenes.MirrorTint, lit.Lights).Correct;
-            probes.Add(ray, GradingScenes.MirrorTint * seen, seen, diffuse);
+            probes.Add(pixel, GradingScenes.MirrorTint * seen, seen, diffuse);
         }
         return probes;
     }
@@ -65,13 +64,13 @@ public static class MirrorChecks
             "the half mirror is treated as diffuse: with probability material.reflectivity a hit reflects as a mirror (slide 37's question)",
             "the mirror part ignores the albedo (the tint): return material.albedo * Sample(r)",
             "the reflectivity is used twice: choosing the mirror with probability reflectivity already accounts for it, do not also multiply by it");
-        foreach (Ray ray in GradingScenes.PixelCentres(scene, 10, 10))
+        foreach (Pixel pixel in GradingScenes.Pixels(scene, 10, 10))
         {
-            Ray hit = GradingScenes.Traced(scene, ray);
+            Ray hit = pixel.Hit;
             if (!hit.Hit || scene.GetMaterial(hit).isLight) continue;
             Vector3 seen = Mirrored(scene, hit);
             Vector3 diffuse = DirectLightIntegral.At(scene, hit.I, hit.N, albedo, lit.Lights).Correct;
-            probes.Add(ray, r * albedo * seen + (1 - r) * diffuse,
+            probes.Add(pixel, r * albedo * seen + (1 - r) * diffuse,
                 albedo * seen, diffuse, r * seen + (1 - r) * diffuse, r * r * albedo * seen + (1 - r) * (1 - r) * diffuse);
         }
         return probes;

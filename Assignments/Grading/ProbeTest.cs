@@ -39,13 +39,14 @@ public static class ProbeTest
     /// The two-sample form, where no exact value is known: <paramref name="reference"/> is measured along the same rays with
     /// an unrelated seed, its means stand for the expected values and its noise is added to the tested kernel's.
     /// </summary>
-    public static CheckOutcome RunAgainst(IKernel kernel, IKernel reference, IReadOnlyList<Ray> rays, int samplesPerProbe, uint seed,
+    public static CheckOutcome RunAgainst(IKernel kernel, IKernel reference, IReadOnlyList<Pixel> pixels, int samplesPerProbe, uint seed,
         string what, string? hint = null)
     {
+        Ray[] rays = pixels.Select(p => p.Ray).ToArray();
         Measurement theirs = Measurement.Of(reference, rays, samplesPerProbe, seed ^ 0x5EED5EEDu);
         var probes = new ProbeSet { Hint = hint };
-        for (int i = 0; i < rays.Count; i++)
-            probes.Add(rays[i], new Vector3((float)theirs.Mean[3 * i], (float)theirs.Mean[3 * i + 1], (float)theirs.Mean[3 * i + 2]));
+        for (int i = 0; i < rays.Length; i++)
+            probes.Add(pixels[i], new Vector3((float)theirs.Mean[3 * i], (float)theirs.Mean[3 * i + 1], (float)theirs.Mean[3 * i + 2]));
         probes.WithFactor(0.5f, "radiance is about half the reference's: light is lost at every bounce or paths end too early")
             .WithFactor(2, "radiance is about twice the reference's: energy is created (a missing cosine? a factor applied twice?)");
         Measurement m = Measurement.Of(kernel, rays, samplesPerProbe, seed);
@@ -73,29 +74,73 @@ public static class ProbeTest
             return CheckOutcome.Pass($"{what}: agrees with the {(referenceNoise is null ? "exact values" : "reference kernel")} (measured/expected {ratio}; {statistics})");
 
         string diagnosis = Diagnose(probes, m, scale, correct, bound, referenceNoise);
-        return CheckOutcome.Fail($"{what}: measured/expected {ratio}, not 1 within the noise ({statistics}; worst in the group from probe {correct.Worst}). {diagnosis}");
+        return CheckOutcome.Fail($"{what}: measured/expected {ratio}, not 1 within the noise ({statistics}). {FurthestOff(probes, m, correct.Worst)}. {diagnosis}");
     }
 
+    /// <summary>
+    /// The probe furthest from its expected value in the group that is furthest off: where it looks and what it measured,
+    /// "furthest off: pixel (5, 7) of 12 x 12 (from the top left), which sees the floor: measured (0.1, 0.1, 0.08), expected (0.31, 0.27, 0.22)".
+    /// </summary>
+    private static string FurthestOff(ProbeSet probes, Measurement m, int group)
+    {
+        int groups = Math.Min(Groups, probes.Count);
+        int first = group * probes.Count / groups, end = (group + 1) * probes.Count / groups;
+        int worst = Enumerable.Range(first, end - first).MaxBy(i => Math.Abs(RTTools.Luminance(m.Mean[3 * i], m.Mean[3 * i + 1], m.Mean[3 * i + 2]) -
+            RTTools.Luminance(probes.Expected[i])));
+        var measured = new Vector3((float)m.Mean[3 * worst], (float)m.Mean[3 * worst + 1], (float)m.Mean[3 * worst + 2]);
+        return $"Furthest off: {probes.Place(worst)}: measured {Numbers.V(measured)}, expected {Numbers.V(probes.Expected[worst])}";
+    }
+
+    /// <summary>
+    /// What a failing measurement shows, in the lecture's terms: first what the explainers read in it (the rays a sample traced,
+    /// a ratio on some probes), then the known mistakes whose values it matches, else a constant factor if one fits everywhere,
+    /// else the scene's hints.
+    /// </summary>
     private static string Diagnose(ProbeSet probes, Measurement m, Vector3 scale, Score correct, double bound, Measurement? referenceNoise)
     {
-        var scored = probes.Hypotheses().Select(h => (h.Message, Score: ScoreOf(probes, m, h.Value, scale, referenceNoise)))
+        string explained = string.Join(" ", probes.Explainers.Select(e => e(m)).Where(e => e is not null));
+        string Then(string rest) => explained.Length == 0 ? rest : rest.Length == 0 ? explained : $"{explained} {rest}";
+        var scored = probes.Hypotheses(m).Select(h => (h.Message, Score: ScoreOf(probes, m, h.Value, scale, referenceNoise)))
             .OrderBy(h => h.Score.ChiSquare).ToList();
         // Some mistakes are indistinguishable in a scene (both cosines are equal under a parallel light): name all that fit.
         var matching = scored.Where(h => h.Score.ChiSquare <= 3 * bound).Select(h => h.Message).Distinct().ToList();
         if (matching.Count > 0)
-            return $"The measurements match this mistake: {string.Join(" Or, as likely here: ", matching)}";
+            return Then($"The measurements match this mistake: {string.Join(" Or, as likely here: ", matching)}");
         if (scored.Count > 0 && scored[0].Score.ChiSquare <= 0.1 * correct.ChiSquare)
-            return $"The nearest known mistake: {scored[0].Message}";
-        double measured = 0, expected = 0;
-        for (int i = 0; i < probes.Count; i++)
-        {
-            expected += RTTools.Luminance(probes.Expected[i]);
-            measured += RTTools.Luminance(m.Mean[3 * i], m.Mean[3 * i + 1], m.Mean[3 * i + 2]);
-        }
-        string hints = string.Join(" ", new[] { probes.Hint, measured < expected ? probes.HintWhenTooDark : null }.Where(h => h is not null));
+            return Then($"The nearest known mistake: {scored[0].Message}");
+        if (explained.Length > 0) return explained;
+        if (ConstantFactor(probes, m, scale, bound, referenceNoise) is { } constant) return constant;
+        double ratio = probes.Ratio(m);
+        string hints = string.Join(" ", new[] { probes.Hint, ratio < 1 ? probes.HintWhenTooDark : null }.Where(h => h is not null));
         return (hints.Length > 0 ? hints + " " : "") + "It matches none of the usual mistakes exactly; compare your code line by line with the slide's listing.";
     }
 
+    /// <summary>
+    /// When every probe is off by the same factor k (the hypothesis "k times the expected value" passes the test that the
+    /// correct values failed), that factor and what factors like it mean: a constant factor is a missing or extra term of
+    /// the estimator, not a geometric mistake (which would vary across the image).
+    /// </summary>
+    private static string? ConstantFactor(ProbeSet probes, Measurement m, Vector3 scale, double bound, Measurement? referenceNoise)
+    {
+        double k = probes.Ratio(m);
+        if (!double.IsFinite(k) || k <= 0) return null;
+        var factor = new Vector3((float)k);
+        if (ScoreOf(probes, m, i => probes.Expected[i] * factor, scale, referenceNoise).ChiSquare > 3 * bound) return null;
+        string meaning = k > 1
+            ? "energy is created: a term applied twice, or a division missing"
+            : "light is lost: a term applied twice (a probability multiplied in where choosing with it already accounts for it), or a factor missing";
+        foreach ((double value, string name) in NamedFactors)
+            if (Math.Abs(k / value - 1) < 0.02) meaning = $"{name}; {meaning}";
+        return $"Every probe is about {Numbers.F(k, 3)} times its expected value, the same factor everywhere: {meaning}.";
+    }
+
+    private static readonly (double Value, string Name)[] NamedFactors =
+    [
+        (2, "a factor of 2"), (0.5, "a factor of 1/2"), (Math.PI, "a factor of pi"), (1 / Math.PI, "a factor of 1/pi"),
+        (2 * Math.PI, "a factor of 2 pi"), (1 / (2 * Math.PI), "a factor of 1/(2 pi)"), (4.0 / 3, "a factor of 4/3"), (0.75, "a factor of 3/4"),
+    ];
+
+    /// <param name="Worst">The group with the largest |z|.</param>
     private readonly record struct Score(double ChiSquare, int Count, double MaxAbsZ, int Worst);
 
     /// <summary>
@@ -116,6 +161,22 @@ public static class ProbeTest
         {
             int first = g * probes.Count / groups, end = (g + 1) * probes.Count / groups;
             int n = end - first;
+            if (probes.ScoresLuminance)
+            {
+                double expected = 0, mean = 0, variance = 0;
+                for (int i = first; i < end; i++)
+                {
+                    expected += RTTools.Luminance(value(i)) / n;
+                    mean += RTTools.Luminance(m.Mean[3 * i], m.Mean[3 * i + 1], m.Mean[3 * i + 2]) / n;
+                    variance += (m.LuminanceVarianceOfMean[i] + (referenceNoise?.LuminanceVarianceOfMean[i] ?? 0)) / ((double)n * n);
+                }
+                double floor = RelativeTolerance * Math.Max(Math.Abs(expected), 0.05 * RTTools.Luminance(scale) + 1e-6);
+                double z = (mean - expected) / Math.Sqrt(variance + floor * floor);
+                chi += z * z;
+                count++;
+                if (Math.Abs(z) > maxAbsZ) (maxAbsZ, worst) = (Math.Abs(z), g);
+                continue;
+            }
             for (int c = 0; c < 3; c++)
             {
                 double expected = 0, mean = 0, variance = 0;
@@ -132,7 +193,7 @@ public static class ProbeTest
                 if (Math.Abs(z) > maxAbsZ)
                 {
                     maxAbsZ = Math.Abs(z);
-                    worst = first;
+                    worst = g;
                 }
             }
         }

@@ -21,6 +21,10 @@ public enum Method2Variant
     NoShadowRay,
     /// <summary>Correct: the same estimator written as f * L * cos_i / pdf, with the pdf converted from area to solid angle.</summary>
     PdfForm,
+    /// <summary>The solid angle divided by the distance, not by its square: cos_o * LIGHTAREA / dist.</summary>
+    DistanceNotSquared,
+    /// <summary>cos_o = Dot(L, lightNormal), the sign flipped: negative for every light that faces the point, so no sample gets past the cosine test.</summary>
+    CosONegative,
 }
 
 /// <summary>Slide 22's Method 2 as a student writes it, with one of the usual mistakes (or a correct variation).</summary>
@@ -33,7 +37,7 @@ public sealed class StudentLikeMethod2(Scene scene, Method2Variant variant) : Me
         Vector3 L = light.P - I;
         float dist = L.Length();
         L /= dist;
-        float cos_o = Vector3.Dot(-L, light.lightNormal);
+        float cos_o = Vector3.Dot(variant == Method2Variant.CosONegative ? L : -L, light.lightNormal);
         float cos_i = Vector3.Dot(L, ray.N);
         if ((cos_o <= 0) || (cos_i <= 0)) return BLACK;
         var r = variant switch
@@ -50,7 +54,13 @@ public sealed class StudentLikeMethod2(Scene scene, Method2Variant variant) : Me
             return BRDF * light.lightColor * cos_i / pdfSolidAngle;
         }
         float area = variant == Method2Variant.NoLightArea ? 1 : light.LIGHTAREA;
-        float solidAngle = (variant == Method2Variant.NoCosO ? 1 : cos_o) * area / (variant == Method2Variant.NoDistanceSquared ? 1 : dist * dist);
+        float distances = variant switch
+        {
+            Method2Variant.NoDistanceSquared => 1,
+            Method2Variant.DistanceNotSquared => dist,
+            _ => dist * dist,
+        };
+        float solidAngle = (variant == Method2Variant.NoCosO ? 1 : cos_o) * area / distances;
         int lights = variant == Method2Variant.NoLightCount ? 1 : Scene.lightCount;
         return BRDF * lights * light.lightColor * solidAngle * (variant == Method2Variant.NoCosI ? 1 : cos_i);
     }
