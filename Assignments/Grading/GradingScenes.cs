@@ -129,6 +129,12 @@ public static class GradingScenes
     /// <summary>A tinted mirror sphere under a white sky: it reflects only sky, so it converges to the tint.</summary>
     public static Scene MirrorSphereUnderSky() => SphereUnderSky("mirror", Material.Mirror(MirrorTint));
 
+    /// <summary>
+    /// A white sphere that is a mirror for half of the paths and diffuse for the other half, under a white sky: it reflects all
+    /// the light it gets, either way, so every pixel converges to exactly 1.
+    /// </summary>
+    public static Scene HalfMirrorSphereUnderSky() => SphereUnderSky("half mirror", Material.PartialMirror(Vector3.One, HalfMirrorReflectivity, "white half mirror"));
+
     /// <summary>The probability that the half mirror reflects as a mirror (slide 37: "only half reflective").</summary>
     public const float HalfMirrorReflectivity = 0.5f;
     public static readonly Vector3 HalfMirrorAlbedo = new(0.8f, 0.7f, 0.6f);
