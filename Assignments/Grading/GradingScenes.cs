@@ -176,6 +176,54 @@ public static class GradingScenes
         return new LitScene(scene, [light]);
     }
 
+    /// <summary>The warm light beside the glass prism, which the camera sees only by total internal reflection.</summary>
+    public static readonly Vector3 PrismLight = new(6, 5, 3);
+
+    /// <summary>
+    /// A right-angled glass prism (ior 1.5) that turns the camera's view by 90 degrees, as a periscope's does: a camera ray
+    /// enters the face towards the camera head on, meets the long face (the hypotenuse) inside the glass at 45 degrees, past
+    /// the critical angle (asin(1 / 1.5) = 41.8 degrees), is reflected totally, and leaves through the side face head on, to
+    /// a light beside the prism. Behind the prism there is nothing (a black background): a path that does not reflect
+    /// totally at the long face brings no light. The camera's field is narrow (2.5 degrees), so every pixel's path meets
+    /// the long face past the critical angle (at 43 to 47 degrees).
+    /// </summary>
+    public static LitScene GlassPrism()
+    {
+        var scene = new Scene("glass prism")
+        {
+            Camera = new Camera(new Vector3(0, 0, 9), Vector3.Zero, Vector3.UnitY, 5),
+        };
+        // The cross-section in x and z: the face towards the camera at z = 1, the side face at x = 1, the long face x + z = 0.
+        Vector3[] section = [new(-1, 0, 1), new(1, 0, 1), new(1, 0, -1)];
+        scene.Add(Prism(section, 1), Material.Glass(GlassIor, "prism glass"), "prism");
+        var light = new QuadLight(new Vector3(3, -2, 2), new Vector3(0, 4, 0), new Vector3(0, 0, -4), PrismLight);
+        scene.Add(light.Shape, Material.Light(light.Emittance), "light beside the prism");
+        return new LitScene(scene, [light]);
+    }
+
+    /// <summary>A closed prism: the polygon <paramref name="section"/> (in the plane y = 0) from y = -h to y = h, every face facing out.</summary>
+    private static Mesh Prism(Vector3[] section, float h)
+    {
+        int n = section.Length;
+        var positions = section.Select(p => p - h * Vector3.UnitY).Concat(section.Select(p => p + h * Vector3.UnitY)).ToArray();
+        var triangles = new List<(int, int, int)>();
+        for (int i = 1; i + 1 < n; i++) triangles.AddRange([(0, i, i + 1), (n, n + i, n + i + 1)]);
+        for (int i = 0; i < n; i++)
+        {
+            int j = (i + 1) % n;
+            triangles.AddRange([(i, j, n + j), (i, n + j, n + i)]);
+        }
+        Vector3 centre = positions.Aggregate(Vector3.Zero, (a, b) => a + b) / positions.Length;
+        var indices = new List<int>();
+        foreach ((int a, int b, int c) in triangles)
+        {
+            Vector3 normal = Vector3.Cross(positions[b] - positions[a], positions[c] - positions[a]);
+            bool outward = Vector3.Dot(normal, (positions[a] + positions[b] + positions[c]) / 3 - centre) > 0;
+            indices.AddRange(outward ? [a, b, c] : [a, c, b]);
+        }
+        return new Mesh(positions, indices, name: "prism");
+    }
+
     /// <summary>A clear glass sphere under a white sky: glass absorbs nothing, so every pixel converges to 1.</summary>
     public static Scene GlassSphereUnderSky() => SphereUnderSky("glass", Material.Glass(GlassIor));
 

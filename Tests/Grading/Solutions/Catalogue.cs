@@ -74,6 +74,14 @@ public static class Catalogue
         new("glass: always refracts", Graders.Glass, Path("glass always refracts", PathVariant.GlassAlwaysRefracts), "always refracts"),
         new("glass: Fresnel with the indices swapped", Graders.Glass, Path("glass indices swapped", PathVariant.FresnelIndicesSwapped), "swapped"),
         new("glass: the chosen ray also weighted by Fresnel", Graders.Glass, Path("glass weighted twice", PathVariant.GlassWeightsByFresnel), "weighted"),
+        new("glass: reflects or refracts 50/50, without the weights R / 0.5 and (1 - R) / 0.5", Graders.Glass,
+            Path("glass 50/50", PathVariant.GlassHalfHalf), "probability 1/2 whatever the angle"),
+        new("glass: Schlick's approximation instead of the Fresnel equations", Graders.Glass, Path("glass Schlick", PathVariant.GlassSchlick),
+            "Schlick's approximation"),
+        new("glass: its own Snell's law with no test for total internal reflection (a NaN direction)", Graders.Glass,
+            Path("glass own Snell, no TIR", PathVariant.GlassOwnSnellNoTir), "total internal reflection"),
+        new("glass: Schlick, and Refract's false (total internal reflection) ignored", Graders.Glass,
+            Path("glass Refract false ignored", PathVariant.GlassSchlickRefractFalseIgnored), "total internal reflection"),
     ];
 
     public static IReadOnlyList<CatalogueEntry> Correct { get; } =
@@ -98,6 +106,9 @@ public static class Catalogue
         new("mirrors: the framework's iterative path tracer", Graders.Mirrors,
             Submission.Reference with { Name = "framework iterative", Mirrors = s => new IterativePathTracer(s) }),
         new("glass: slide 38 as written", Graders.Glass, Path("glass slide", PathVariant.Slide)),
+        new("glass: reflects or refracts 50/50, weighted by R / 0.5 and (1 - R) / 0.5", Graders.Glass, Path("glass 50/50 weighted", PathVariant.GlassHalfHalfWeighted)),
+        new("glass: its own Snell's law and Fresnel equations, reflecting totally past the critical angle", Graders.Glass,
+            Path("glass own Snell", PathVariant.GlassOwnSnell)),
         new("glass: the framework's iterative path tracer", Graders.Glass,
             Submission.Reference with { Name = "framework iterative", Glass = s => new IterativePathTracer(s) }),
     ];
