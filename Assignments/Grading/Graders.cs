@@ -92,8 +92,10 @@ public static class Graders
             pace = $" at least {Numbers.F(slower, 0)} times slower than the reference:";
         }
         return $"{ran}. It is not an endless loop: samples were still finishing ({done} of at least {planned}, the last " +
-            $"{Numbers.F(idle.TotalSeconds, 2)} s before the limit), but the code is{pace} too slow to grade. Do paths bounce thousands of " +
-            "times? End them with Russian roulette (slide 36) or a depth limit of about 64. The exercise's remaining checks are skipped.";
+            $"{idle.TotalSeconds.ToString("0.00", System.Globalization.CultureInfo.InvariantCulture)} s before the limit), but the code is{pace} " +
+            "too slow to grade. Does one sample do the work of many (a loop of paths inside Sample), or do paths bounce thousands of times? " +
+            "One path a sample is enough; end paths with Russian roulette (slide 36) or a depth limit of about 64. The exercise's remaining " +
+            "checks are skipped.";
     }
 
     private static CheckResult RunHere(Check check, Submission submission, uint seed)
@@ -111,7 +113,7 @@ public static class Graders
         {
             Exception inner = Innermost(e);
             return new CheckResult(check, CheckStatus.Failed, 0,
-                $"the code under test threw {inner.GetType().Name}: {inner.Message}{WhereThrown(inner)}");
+                $"the code under test threw {inner.GetType().Name}: {inner.Message.TrimEnd('.')}{WhereThrown(inner)}");
         }
     }
 
