@@ -43,24 +43,24 @@ public sealed class GraderRobustnessTests(ITestOutputHelper output)
             report.AppendLine($"  {failedGradings,3}/{seeds}  {entry.Name}{(lost.Count > 0 ? "  (" + string.Join("; ", lost.Select(l => $"{l.Key} x{l.Value}")) + ")" : "")}");
         }
         report.AppendLine($"Wrong solutions: gradings with full marks, of {seeds} seeds (goal 0); gradings whose messages do not name the mistake " +
-            "(goal 0); the lowest score; the checks that caught it, and how often");
+            "(goal 0); the scores, lowest to highest; the checks that caught it, and how often");
         int unnamed = 0;
         foreach (CatalogueEntry entry in Catalogue.Wrong)
         {
             var caught = new Dictionary<string, int>();
-            int passedGradings = 0, unnamedGradings = 0, lowest = int.MaxValue, max = 0;
+            int passedGradings = 0, unnamedGradings = 0, lowest = int.MaxValue, highest = 0, max = 0;
             for (uint seed = 1; seed <= seeds; seed++)
             {
                 GradeReport r = Graders.Grade(entry.Submission, seed, [entry.Exercise.Number]);
                 if (r.Score == r.MaxScore) passedGradings++;
-                (lowest, max) = (Math.Min(lowest, r.Score), r.MaxScore);
+                (lowest, highest, max) = (Math.Min(lowest, r.Score), Math.Max(highest, r.Score), r.MaxScore);
                 var failed = r.Results.Where(c => c.Status == CheckStatus.Failed).ToList();
                 if (entry.Diagnosis is { } phrase && !failed.Any(c => c.Message.Contains(phrase, StringComparison.OrdinalIgnoreCase))) unnamedGradings++;
                 foreach (CheckResult c in failed) caught[c.Check.Name] = caught.GetValueOrDefault(c.Check.Name) + 1;
             }
             wrongPasses += passedGradings;
             unnamed += unnamedGradings;
-            report.AppendLine($"  {passedGradings,3}/{seeds}  {unnamedGradings,3}/{seeds}  {lowest,3}/{max,-3} {entry.Name}  " +
+            report.AppendLine($"  {passedGradings,3}/{seeds}  {unnamedGradings,3}/{seeds}  {(lowest == highest ? $"{lowest}" : $"{lowest}-{highest}"),5}/{max,-3} {entry.Name}  " +
                 $"({string.Join("; ", caught.Select(c => $"{c.Key} x{c.Value}"))})");
         }
         report.AppendLine($"Total: {correctFailures} failed gradings of correct solutions, {wrongPasses} passed gradings of wrong ones, " +
