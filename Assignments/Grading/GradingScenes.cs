@@ -129,6 +129,12 @@ public static class GradingScenes
     /// <summary>A tinted mirror sphere under a white sky: it reflects only sky, so it converges to the tint.</summary>
     public static Scene MirrorSphereUnderSky() => SphereUnderSky("mirror", Material.Mirror(MirrorTint));
 
+    /// <summary>
+    /// A white sphere that is a mirror for half of the paths and diffuse for the other half, under a white sky: it reflects all
+    /// the light it gets, either way, so every pixel converges to exactly 1.
+    /// </summary>
+    public static Scene HalfMirrorSphereUnderSky() => SphereUnderSky("half mirror", Material.PartialMirror(Vector3.One, HalfMirrorReflectivity, "white half mirror"));
+
     /// <summary>The probability that the half mirror reflects as a mirror (slide 37: "only half reflective").</summary>
     public const float HalfMirrorReflectivity = 0.5f;
     public static readonly Vector3 HalfMirrorAlbedo = new(0.8f, 0.7f, 0.6f);
@@ -170,6 +176,54 @@ public static class GradingScenes
         return new LitScene(scene, [light]);
     }
 
+    /// <summary>The warm light beside the glass prism, which the camera sees only by total internal reflection.</summary>
+    public static readonly Vector3 PrismLight = new(6, 5, 3);
+
+    /// <summary>
+    /// A right-angled glass prism (ior 1.5) that turns the camera's view by 90 degrees, as a periscope's does: a camera ray
+    /// enters the face towards the camera head on, meets the long face (the hypotenuse) inside the glass at 45 degrees, past
+    /// the critical angle (asin(1 / 1.5) = 41.8 degrees), is reflected totally, and leaves through the side face head on, to
+    /// a light beside the prism. Behind the prism there is nothing (a black background): a path that does not reflect
+    /// totally at the long face brings no light. The camera's field is narrow (2.5 degrees), so every pixel's path meets
+    /// the long face past the critical angle (at 43 to 47 degrees).
+    /// </summary>
+    public static LitScene GlassPrism()
+    {
+        var scene = new Scene("glass prism")
+        {
+            Camera = new Camera(new Vector3(0, 0, 9), Vector3.Zero, Vector3.UnitY, 5),
+        };
+        // The cross-section in x and z: the face towards the camera at z = 1, the side face at x = 1, the long face x + z = 0.
+        Vector3[] section = [new(-1, 0, 1), new(1, 0, 1), new(1, 0, -1)];
+        scene.Add(Prism(section, 1), Material.Glass(GlassIor, "prism glass"), "prism");
+        var light = new QuadLight(new Vector3(3, -2, 2), new Vector3(0, 4, 0), new Vector3(0, 0, -4), PrismLight);
+        scene.Add(light.Shape, Material.Light(light.Emittance), "light beside the prism");
+        return new LitScene(scene, [light]);
+    }
+
+    /// <summary>A closed prism: the polygon <paramref name="section"/> (in the plane y = 0) from y = -h to y = h, every face facing out.</summary>
+    private static Mesh Prism(Vector3[] section, float h)
+    {
+        int n = section.Length;
+        var positions = section.Select(p => p - h * Vector3.UnitY).Concat(section.Select(p => p + h * Vector3.UnitY)).ToArray();
+        var triangles = new List<(int, int, int)>();
+        for (int i = 1; i + 1 < n; i++) triangles.AddRange([(0, i, i + 1), (n, n + i, n + i + 1)]);
+        for (int i = 0; i < n; i++)
+        {
+            int j = (i + 1) % n;
+            triangles.AddRange([(i, j, n + j), (i, n + j, n + i)]);
+        }
+        Vector3 centre = positions.Aggregate(Vector3.Zero, (a, b) => a + b) / positions.Length;
+        var indices = new List<int>();
+        foreach ((int a, int b, int c) in triangles)
+        {
+            Vector3 normal = Vector3.Cross(positions[b] - positions[a], positions[c] - positions[a]);
+            bool outward = Vector3.Dot(normal, (positions[a] + positions[b] + positions[c]) / 3 - centre) > 0;
+            indices.AddRange(outward ? [a, b, c] : [a, c, b]);
+        }
+        return new Mesh(positions, indices, name: "prism");
+    }
+
     /// <summary>A clear glass sphere under a white sky: glass absorbs nothing, so every pixel converges to 1.</summary>
     public static Scene GlassSphereUnderSky() => SphereUnderSky("glass", Material.Glass(GlassIor));
 
@@ -195,12 +249,27 @@ public static class GradingScenes
     }
 
     /// <summary>The primary rays through the centres of a <paramref name="width"/> x <paramref name="height"/> grid over the scene's camera.</summary>
-    public static IEnumerable<Ray> PixelCentres(Scene scene, int width, int height)
+    public static IEnumerable<Ray> PixelCentres(Scene scene, int width, int height) => Pixels(scene, width, height).Select(p => p.Ray);
+
+    /// <summary>
+    /// The pixels of a <paramref name="width"/> x <paramref name="height"/> image of the scene, row by row from the top: each
+    /// with the primary ray through its centre, where that ray hits, and what it sees, for messages.
+    /// </summary>
+    public static IEnumerable<Pixel> Pixels(Scene scene, int width, int height)
     {
+        scene.Prepare();
         CameraView view = scene.Camera.ForImage(width, height);
         for (int y = 0; y < height; y++)
+        {
             for (int x = 0; x < width; x++)
-                yield return view.Generate(x + 0.5f, y + 0.5f);
+            {
+                Ray ray = view.Generate(x + 0.5f, y + 0.5f);
+                Ray hit = Traced(scene, ray);
+                string sees = !hit.Hit ? (scene.HasEnvironment ? "the sky" : "nothing (the black background)")
+                    : $"the {scene.Objects[hit.objIdx].Name}{(hit.BackFacing ? " from behind" : "")}";
+                yield return new Pixel(ray, hit, x, y, width, height, sees);
+            }
+        }
     }
 
     /// <summary>The ray after <see cref="Scene.Intersect"/>: where it hits, if anywhere.</summary>
@@ -209,4 +278,11 @@ public static class GradingScenes
         scene.Prepare().Intersect(ref ray);
         return ray;
     }
+}
+
+/// <summary>A pixel of a grading image: its primary ray, that ray after <see cref="Scene.Intersect"/>, and what it sees.</summary>
+public readonly record struct Pixel(Ray Ray, Ray Hit, int X, int Y, int Width, int Height, string Sees)
+{
+    /// <summary>"pixel (3, 5) of 12 x 12 (from the top left), which sees the floor".</summary>
+    public override string ToString() => $"pixel ({X}, {Y}) of {Width} x {Height} (from the top left), which sees {Sees}";
 }
