@@ -28,3 +28,17 @@ internal static class GradedSignatures
         scene => new StudentGlassPathTracer(scene),
     ];
 }
+#if HANDOUT
+
+/// <summary>
+/// In the student edition the framework's <see cref="RTTools.DiffuseReflection"/> is your Exercise 1: every kernel that
+/// draws a diffuse direction (yours in Exercises 2-6 too) draws it with <see cref="StudentSampling.DiffuseReflection"/>.
+/// </summary>
+internal static class DiffuseReflectionRegistration
+{
+#pragma warning disable CA2255 // a module initializer is the point: the sampler is in place before any kernel of this assembly runs
+    [System.Runtime.CompilerServices.ModuleInitializer]
+    internal static void Register() => RTTools.DiffuseReflectionSampler = StudentSampling.DiffuseReflection;
+#pragma warning restore CA2255
+}
+#endif

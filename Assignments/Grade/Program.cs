@@ -70,7 +70,11 @@ internal static class Program
             switch (args[i])
             {
                 case "--student": submission = Submission.Student; break;
+#if HANDOUT
+                case "--reference": throw new ArgumentException("--reference: the student edition has no reference code to grade");
+#else
                 case "--reference": submission = Submission.Reference; break;
+#endif
                 case "--out": output = Value(); break;
                 case "--seed": seed = ParseUInt("--seed", Value()); break;
                 case "--seeds": seeds = (int)ParseUInt("--seeds", Value(), 1); break;

@@ -162,7 +162,7 @@ internal sealed class Supervisor(WorkerCommand command, string submission, uint 
     {
         yield return "--worker";
         yield return file;
-        yield return submission == Submission.Reference.Name ? "--reference" : "--student";
+        yield return submission == "reference" ? "--reference" : "--student";
         yield return "--seed";
         yield return seed.ToString(CultureInfo.InvariantCulture);
         yield return "--time-floor";

@@ -86,4 +86,41 @@ public sealed class Measurement
         m.NegativeSamples = negative.Sum();
         return m;
     }
+
+    /// <summary>
+    /// Writes the measurement as text (invariant, round-trip doubles): the student edition ships the reference kernel's
+    /// measurements this way, since it has no reference kernel to measure (<see cref="StoredReferences"/>).
+    /// </summary>
+    public void Write(TextWriter writer)
+    {
+        var c = System.Globalization.CultureInfo.InvariantCulture;
+        int probes = Mean.Length / 3;
+        writer.WriteLine(string.Join(' ', probes.ToString(c), SamplesPerProbe.ToString(c), InvalidSamples.ToString(c), NegativeSamples.ToString(c)));
+        for (int i = 0; i < probes; i++)
+        {
+            IEnumerable<double> row = Mean.Skip(3 * i).Take(3).Concat(VarianceOfMean.Skip(3 * i).Take(3))
+                .Append(LuminanceVarianceOfMean[i]).Append(RaysPerSample[i]);
+            writer.WriteLine(string.Join(' ', row.Select(v => v.ToString("R", c))));
+        }
+    }
+
+    /// <summary>Reads what <see cref="Write"/> wrote.</summary>
+    public static Measurement Read(TextReader reader)
+    {
+        var c = System.Globalization.CultureInfo.InvariantCulture;
+        string[] NextLine() => (reader.ReadLine() ?? throw new InvalidDataException("a stored measurement ends early")).Split(' ');
+        string[] head = NextLine();
+        var m = new Measurement(int.Parse(head[0], c), int.Parse(head[1], c))
+        {
+            InvalidSamples = long.Parse(head[2], c),
+            NegativeSamples = long.Parse(head[3], c),
+        };
+        for (int i = 0; i < m.RaysPerSample.Length; i++)
+        {
+            double[] row = NextLine().Select(v => double.Parse(v, c)).ToArray();
+            for (int k = 0; k < 3; k++) (m.Mean[3 * i + k], m.VarianceOfMean[3 * i + k]) = (row[k], row[3 + k]);
+            (m.LuminanceVarianceOfMean[i], m.RaysPerSample[i]) = (row[6], row[7]);
+        }
+        return m;
+    }
 }

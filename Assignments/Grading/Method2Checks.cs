@@ -19,7 +19,12 @@ public static class Method2Checks
         new(Graders.Method2, "a box casts a shadow: the shadow ray", 3, (s, seed) => Floor(s, seed, [GradingScenes.OverheadLight], true,
             "floor under a light with a box in between")),
         new(Graders.Method2, "the Cornell box agrees with the reference Method 2", 2, (s, seed) =>
+#if HANDOUT
+            ReferenceComparison.Run(s.Method2, StoredReferences.Method2Cornell(), Cornell.Create, StoredReferences.CornellSamples, seed,
+                "Cornell box, 32x32, 32 spp")),
+#else
             ReferenceComparison.Run(s.Method2, scene => new Method2(scene), Cornell.Create, 32, 32, seed, "Cornell box, 32x32, 32 spp")),
+#endif
         new(Graders.Method2, "radiance is finite and never negative", 2, (s, seed) =>
             Invariants.FiniteAndNotNegative(s.Method2, Cornell.Create(), 16, 16, seed)),
     ];

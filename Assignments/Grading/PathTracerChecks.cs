@@ -26,7 +26,11 @@ public static class PathTracerChecks
         new(Graders.PathTracer, "a lit box agrees with the reference path tracer, bounce for bounce", 6, (s, seed) =>
         {
             Scene scene = GradingScenes.BrightBox();
+#if HANDOUT
+            return ProbeTest.RunAgainst(s.PathTracer(scene), StoredReferences.PathTracerLitBox(), GradingScenes.Pixels(scene, 12, 12).ToArray(), seed,
+#else
             return ProbeTest.RunAgainst(s.PathTracer(scene), new PathTracer(scene), GradingScenes.Pixels(scene, 12, 12).ToArray(), 400, seed,
+#endif
                 "box with coloured walls under a large ceiling light",
                 "Light that bounces several times (the walls' colours on the floor) must come out as the reference's: every bounce " +
                 "multiplies by 2 pi * (albedo / pi) * cos(theta_i) (slide 31).");

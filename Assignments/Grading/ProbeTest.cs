@@ -44,6 +44,17 @@ public static class ProbeTest
     {
         Ray[] rays = pixels.Select(p => p.Ray).ToArray();
         Measurement theirs = Measurement.Of(reference, rays, samplesPerProbe, seed ^ 0x5EED5EEDu);
+        return RunAgainst(kernel, theirs, pixels, seed, what, hint);
+    }
+
+    /// <summary>
+    /// <see cref="RunAgainst(IKernel, IKernel, IReadOnlyList{Pixel}, int, uint, string, string?)"/> against the reference's
+    /// measurement made already (the student edition stores it: <see cref="StoredReferences"/>), with as many samples.
+    /// </summary>
+    public static CheckOutcome RunAgainst(IKernel kernel, Measurement theirs, IReadOnlyList<Pixel> pixels, uint seed, string what, string? hint = null)
+    {
+        Ray[] rays = pixels.Select(p => p.Ray).ToArray();
+        int samplesPerProbe = theirs.SamplesPerProbe;
         var probes = new ProbeSet { Hint = hint };
         for (int i = 0; i < rays.Length; i++)
             probes.Add(pixels[i], new Vector3((float)theirs.Mean[3 * i], (float)theirs.Mean[3 * i + 1], (float)theirs.Mean[3 * i + 2]));

@@ -1,3 +1,4 @@
+using PathTracing.Imaging;
 using PathTracing.Kernels;
 using PathTracing.Rendering;
 using PathTracing.Statistics;
@@ -21,11 +22,31 @@ public static class ReferenceComparison
         IKernel correct = reference(scene);
         Accumulator mine = Render(tested, scene.Camera, size, samplesPerPixel, seed);
         Accumulator theirs = Render(correct, scene.Camera, size, samplesPerPixel, seed ^ 0x5EED5EEDu);
+        return Compare(mine, theirs.ToImage(), what);
+    }
+
+    /// <summary>
+    /// <see cref="Run(Func{Scene, IKernel}, Func{Scene, IKernel}, Func{Scene}, int, int, uint, string)"/> against the reference's
+    /// render made already with as many samples per pixel (the student edition stores it: <see cref="StoredReferences"/>).
+    /// </summary>
+    public static CheckOutcome Run(Func<Scene, IKernel> submission, Image theirs, Func<Scene> makeScene, int samplesPerPixel, uint seed, string what)
+    {
+        Scene scene = makeScene();
+        Accumulator mine = Render(submission(scene), scene.Camera, theirs.Width, samplesPerPixel, seed);
+        return Compare(mine, theirs, what);
+    }
+
+    /// <summary>The reference's render of <see cref="Run(Func{Scene, IKernel}, Func{Scene, IKernel}, Func{Scene}, int, int, uint, string)"/>.</summary>
+    public static Image RenderReference(IKernel reference, Camera camera, int size, int samplesPerPixel, uint seed) =>
+        Render(reference, camera, size, samplesPerPixel, seed ^ 0x5EED5EEDu).ToImage();
+
+    private static CheckOutcome Compare(Accumulator mine, Image theirs, string what)
+    {
         if (mine.InvalidSamples > 0)
             return CheckOutcome.Fail($"{what}: {mine.InvalidSamples} samples were NaN or infinite; radiance must be a finite colour");
         // Both renders are estimates with the same number of samples: the reference's variance is taken as the
         // render's (scale 1). Blocks of 4 x 4 pixels; |z| below 6 (about 2e-9 per score if Gaussian, a margin for heavy-tailed light paths).
-        ComparisonResult result = ImageComparison.Compare(mine.ToImage(), mine.VarianceImage(), theirs.ToImage(), 4, 1.0, 6.0);
+        ComparisonResult result = ImageComparison.Compare(mine.ToImage(), mine.VarianceImage(), theirs, 4, 1.0, 6.0);
         if (result.Agrees) return CheckOutcome.Pass($"{what}: agrees with the reference kernel ({result})");
         string energy = result.RelativeEnergyError switch
         {

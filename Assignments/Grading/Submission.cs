@@ -23,6 +23,7 @@ public sealed record Submission(
     /// <summary>The environment variable that picks what the xunit graders grade: unset or <c>reference</c>, or <c>student</c>.</summary>
     public const string EnvironmentVariable = "PATHTRACER_GRADE";
 
+#if !HANDOUT
     /// <summary>The framework's reference implementations.</summary>
     public static Submission Reference { get; } = new("reference",
         RTTools.DiffuseReflection,
@@ -31,6 +32,7 @@ public sealed record Submission(
         scene => new PathTracer(scene),
         scene => new PathTracer(scene),
         scene => new PathTracer(scene));
+#endif
 
     /// <summary>The student's code in Assignments/Exercise1..6.</summary>
     public static Submission Student { get; } = new("student",
@@ -52,8 +54,13 @@ public sealed record Submission(
     {
         return value?.Trim().ToLowerInvariant() switch
         {
+#if HANDOUT
+            null or "" or "student" => Student,
+            "reference" => throw new ArgumentException($"{EnvironmentVariable}={value}: the student edition has no reference code; grade 'student' (or leave it unset)"),
+#else
             null or "" or "reference" => Reference,
             "student" => Student,
+#endif
             _ => throw new ArgumentException($"{EnvironmentVariable}={value}: expected 'student' or 'reference' (or unset)"),
         };
     }

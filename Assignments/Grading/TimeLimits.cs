@@ -23,12 +23,17 @@ public sealed record TimeLimitPolicy(TimeSpan Floor, double Factor)
     /// <summary>The limit for <paramref name="check"/> graded on <paramref name="submission"/>.</summary>
     public TimeLimit For(Check check, Submission submission, uint seed)
     {
+#if HANDOUT
+        // The student edition has no reference to time: every check gets the floor.
+        return new TimeLimit(Floor, null, this);
+#else
         // The reference is not measured against itself: it is known to finish, and gets the old fixed minute.
         if (ReferenceEquals(submission, Submission.Reference)) return new TimeLimit(Graders.DefaultTimeLimit, null, this);
         if (Factor <= 0) return new TimeLimit(Floor, null, this);
         TimeSpan reference = ReferenceTimes.Of(check, seed);
         TimeSpan scaled = TimeSpan.FromTicks((long)(Factor * reference.Ticks));
         return new TimeLimit(scaled > Floor ? scaled : Floor, reference, this);
+#endif
     }
 }
 
@@ -43,6 +48,7 @@ public sealed record TimeLimit(TimeSpan Duration, TimeSpan? Reference, TimeLimit
         : $"{S(Duration)} s";
 }
 
+#if !HANDOUT
 /// <summary>
 /// How long the reference takes for each check, measured once per process with the first seed asked for (including
 /// the first run's set-up: the probes' exact values, the JIT), on a check thread of its own as a submission's runs.
@@ -60,3 +66,4 @@ public static class ReferenceTimes
         return clock.Elapsed;
     }
 }
+#endif

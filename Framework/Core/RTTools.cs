@@ -38,6 +38,23 @@ public static class RTTools
     /// <summary>A colour with no energy: the slides' <c>BLACK</c>.</summary>
     public static readonly Vector3 BLACK = Vector3.Zero;
 
+#if HANDOUT
+    /// <summary>
+    /// A direction uniformly distributed over the hemisphere around the unit normal <paramref name="N"/>
+    /// (slide 21): in the student edition, the one your Exercise 1 (<c>StudentSampling.DiffuseReflection</c>) draws,
+    /// which the Assignments register in <see cref="DiffuseReflectionSampler"/> when they load. Its density must be
+    /// <see cref="DiffuseReflectionPdf"/> = 1 / (2 pi) per steradian, which is why Method 1 multiplies by 2 pi.
+    /// </summary>
+    public static Vector3 DiffuseReflection(Vector3 N, ref Rng rng)
+    {
+        DirectionSampler sampler = DiffuseReflectionSampler ?? throw new NotImplementedException(
+            "RTTools.DiffuseReflection is Exercise 1's StudentSampling.DiffuseReflection, and the Assignments are not loaded");
+        return sampler(N, ref rng);
+    }
+
+    /// <summary>What <see cref="DiffuseReflection"/> calls: set by the Assignments to Exercise 1's sampler.</summary>
+    public static DirectionSampler? DiffuseReflectionSampler { get; set; }
+#else
     /// <summary>
     /// A direction uniformly distributed over the hemisphere around the unit normal <paramref name="N"/>
     /// (slide 21). Its density is <see cref="DiffuseReflectionPdf"/> = 1 / (2 pi) per steradian, which is
@@ -52,6 +69,8 @@ public static class RTTools
         (float sinPhi, float cosPhi) = FastMath.SinCosOfTurns(rng.RandomFloat());
         return ToWorld(new Vector3(sinTheta * cosPhi, sinTheta * sinPhi, cosTheta), N);
     }
+
+#endif
 
     /// <summary>The density of <see cref="DiffuseReflection"/>: 1 / (2 pi) over the hemisphere.</summary>
     public const float DiffuseReflectionPdf = 1f / TWOPI;
@@ -172,3 +191,8 @@ public static class RTTools
     /// <summary>The luminance of a linear sRGB colour given by its channels, in double precision (for sums over an image).</summary>
     public static double Luminance(double r, double g, double b) => 0.2126 * r + 0.7152 * g + 0.0722 * b;
 }
+#if HANDOUT
+
+/// <summary>A sampler of directions around a normal, with <see cref="RTTools.DiffuseReflection"/>'s signature.</summary>
+public delegate Vector3 DirectionSampler(Vector3 N, ref Rng rng);
+#endif

@@ -1,3 +1,4 @@
+// handout: framework
 using System.Numerics;
 using static PathTracing.RTTools;
 
@@ -32,8 +33,12 @@ public abstract class DirectLightKernel(Scene scene) : Kernel(scene)
                 if (!material.ReflectsFrom(ray)) return BLACK;
                 return material.albedo * LightSeenAlong(Scattering.Reflected(ray));
             case Lobe.Dielectric:
+#if HANDOUT
+                return BLACK; // the Fresnel choice is Exercise 6's: in the student edition Method 1 and 2 show glass black
+#else
                 Ray through = Scattering.ThroughDielectric(ray, material, ref rng, out float radianceScale);
                 return material.albedo * radianceScale * LightSeenAlong(through);
+#endif
         }
         if (!material.ReflectsFrom(ray)) return BLACK;
         return DirectLight(ray, material, ref rng);

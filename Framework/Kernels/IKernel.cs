@@ -1,3 +1,4 @@
+// handout: framework
 using System.Numerics;
 
 namespace PathTracing.Kernels;

@@ -1,3 +1,4 @@
+// handout: framework
 using System.Reflection;
 
 namespace PathTracing.Kernels;

@@ -1,3 +1,4 @@
+// handout: framework (the student edition keeps Method 2 as the base of Exercise 3, its listing fenced by #if HANDOUT)
 using System.Numerics;
 using static PathTracing.RTTools;
 
@@ -12,8 +13,12 @@ namespace PathTracing.Kernels;
 /// A uniform environment has no area to sample; its light is gathered as Method 1 does, by one
 /// hemisphere direction that escapes the scene.
 /// </remarks>
+#if HANDOUT
+public abstract class Method2(Scene scene) : DirectLightKernel(scene)
+#else
 [Kernel("method2", "Method 2 (slide 22): direct light, light (area) sampling", Order = 2)]
 public class Method2(Scene scene) : DirectLightKernel(scene)
+#endif
 {
     protected override Vector3 DirectLight(in Ray ray, Material material, ref Rng rng)
     {
@@ -22,6 +27,10 @@ public class Method2(Scene scene) : DirectLightKernel(scene)
         return direct;
     }
 
+#if HANDOUT
+    /// <summary>The listing of slide 22: Exercise 3.</summary>
+    protected abstract Vector3 AreaLight(in Ray ray, Material material, ref Rng rng);
+#else
     /// <summary>The listing of slide 22: its first lines, up to the shadow ray, are <see cref="VisibleLight"/>.</summary>
     protected virtual Vector3 AreaLight(in Ray ray, Material material, ref Rng rng)
     {
@@ -56,6 +65,7 @@ public class Method2(Scene scene) : DirectLightKernel(scene)
         float epsilon = MathF.Max(EpsilonAt(I), EpsilonAt(light.P));
         return !scene.IsOccluded(new Ray(I + epsilon * L, L, dist - 2 * epsilon));
     }
+#endif
 
     private Vector3 EnvironmentLight(in Ray ray, Material material, ref Rng rng)
     {

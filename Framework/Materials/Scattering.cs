@@ -13,6 +13,7 @@ public static class Scattering
         return new Ray(I + R * EpsilonAt(I), R);
     }
 
+#if !HANDOUT
     /// <summary>
     /// The ray that leaves a smooth dielectric (slide 38): it reflects with the probability the Fresnel
     /// equations give and refracts otherwise; past the critical angle it always reflects (total internal
@@ -45,4 +46,5 @@ public static class Scattering
         Vector3 R = Reflect(hit.D, hit.N);
         return new Ray(I + R * EpsilonAt(I), R);
     }
+#endif
 }
