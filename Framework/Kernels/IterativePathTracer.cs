@@ -8,7 +8,7 @@ namespace PathTracing.Kernels;
 /// throughput starts at one and is multiplied by what each surface lets through, until the particle
 /// reaches a light, leaves the scene or is absorbed. The same estimator, without recursion.
 /// </summary>
-[Kernel("pathtracer.iterative", "Path tracer as a loop with a throughput (slide 36)", Order = 4)]
+[Kernel("pathtracer.iterative", "Path tracer as a loop with a throughput (slide 36)", Order = 8)]
 public class IterativePathTracer(Scene scene) : Kernel(scene)
 {
     public override Vector3 Sample(Ray ray, ref Rng rng)

@@ -18,7 +18,7 @@ namespace PathTracing.Kernels;
 /// mirror or glass, which light sampling cannot find, counts in full; so does the environment, which it does not sample.
 /// Russian roulette and the depth limit are the other path tracers' (<see cref="PathTracer"/>).
 /// </remarks>
-[Kernel("pathtracer.nee", "Path tracer with next event estimation and MIS (the variance-reduction lecture)", Order = 5)]
+[Kernel("pathtracer.nee", "Path tracer with next event estimation and MIS (the variance-reduction lecture)", Order = 7)]
 public class NextEventPathTracer(Scene scene) : Kernel(scene)
 {
     public override Vector3 Sample(Ray ray, ref Rng rng)

@@ -68,6 +68,18 @@ public class ReferenceTests(ITestOutputHelper output)
         Assert.True(result.Agrees, result.ToString());
     }
 
+    /// <summary>
+    /// Every step of the ladder from slide 31 to next event estimation (docs/KERNELS.md) converges to the same image, Mitsuba's:
+    /// each step changes how the noise falls, never the picture.
+    /// </summary>
+    [Theory]
+    [InlineData("pathtracer.cosine", 256)]
+    public void Every_step_of_the_ladder_matches_Mitsubas_path_tracer(string kernel, int spp)
+    {
+        var result = RenderAndCompare(KernelRegistry.Create(kernel, Cornell.Create()), "cbox-boxes.path.pfm", spp);
+        Assert.True(result.Agrees, result.ToString());
+    }
+
     /// <summary>At max_depth 2 the path tracer with next event estimation is Method 2 and a bounce, weighed together: direct light.</summary>
     [Fact]
     public void NextEventPathTracer_limited_to_max_depth_2_matches_Mitsubas_direct_illumination()
