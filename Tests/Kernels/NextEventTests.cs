@@ -45,6 +45,28 @@ public class NextEventTests(ITestOutputHelper output)
         Assert.True(image.MeanRadiance() > 0.03, "the scene is lit");
     }
 
+    /// <summary>
+    /// Next event estimation without MIS (<see cref="NextEventNoMisPathTracer"/>) passes the same comparison on the same scenes: a
+    /// light found by a diffuse bounce is left out, since the light sample counted it, and one found after the camera, a mirror or
+    /// glass counts in full; the sky always does.
+    /// </summary>
+    [Theory]
+    [InlineData("mixed")]
+    [InlineData("sphere")]
+    [InlineData("mesh")]
+    [InlineData("glass")]
+    [InlineData("mirror")]
+    [InlineData("back")]
+    [InlineData("smooth")]
+    [InlineData("sliver")]
+    public void Without_MIS_it_agrees_with_the_path_tracer_too(string lights)
+    {
+        double worst = Compare(new NextEventNoMisPathTracer(Lit(lights)), out Accumulator image);
+        output.WriteLine($"{lights}: largest block |z| between the iterative path tracer and next event estimation without MIS: {worst:F2}, mean {image.MeanRadiance():F3}");
+        Assert.True(worst < 5, $"a block differs by {worst:F1} standard errors");
+        Assert.True(image.MeanRadiance() > 0.03, "the scene is lit");
+    }
+
     /// <summary>Without the weights (both strategies in full) the same comparison fails.</summary>
     [Fact]
     public void Without_its_weights_it_disagrees_with_the_path_tracer()

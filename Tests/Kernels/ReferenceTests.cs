@@ -75,6 +75,7 @@ public class ReferenceTests(ITestOutputHelper output)
     [Theory]
     [InlineData("pathtracer.cosine", 256)]
     [InlineData("pathtracer.roulette", 256)]
+    [InlineData("pathtracer.nee-nomis", 128)]
     public void Every_step_of_the_ladder_matches_Mitsubas_path_tracer(string kernel, int spp)
     {
         var result = RenderAndCompare(KernelRegistry.Create(kernel, Cornell.Create()), "cbox-boxes.path.pfm", spp);
