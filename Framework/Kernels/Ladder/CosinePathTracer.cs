@@ -43,7 +43,7 @@ public class CosinePathTracer(Scene scene) : Kernel(scene)
                     continue;
             }
             if (!material.ReflectsFrom(ray)) return radiance;
-            // the one change: BRDF (albedo / pi) times cos_i over the density cos_i / pi is the albedo, already in the throughput
+            // this step: BRDF (albedo / pi) times cos_i over the density cos_i / pi is the albedo, already in the throughput
             Vector3 R = CosineWeightedDiffuseReflection(ray.N, ref rng);
             Vector3 I = ray.I;
             ray = new Ray(I + R * EpsilonAt(I), R);

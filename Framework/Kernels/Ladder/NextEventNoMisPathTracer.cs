@@ -39,7 +39,7 @@ public class NextEventNoMisPathTracer(Scene scene) : Kernel(scene)
             if (lobe == Lobe.Diffuse)
             {
                 if (!material.ReflectsFrom(ray)) return radiance;
-                // the change: next event estimation, the light this vertex gets straight from a light
+                // this step: next event estimation, the light this vertex gets straight from a light
                 if (Scene.lightCount > 0) radiance += throughput * LightSampled(ray, material, ref rng);
             }
             // Russian roulette by throughput (RoulettePathTracer)

@@ -5,7 +5,7 @@ namespace PathTracing.Kernels;
 
 /// <summary>
 /// The ladder's second step: <see cref="CosinePathTracer"/> with one change: Russian roulette by the path's throughput
-/// after a few bounces (<see cref="RussianRoulette"/>, smallpt's and Mitsuba's rule) instead of by the albedo at every hit
+/// after a few bounces (<see cref="RussianRoulette"/>, Mitsuba's rule) instead of by the albedo at every hit
 /// (slide 36). Slide 36's roulette ends half the paths at a surface of albedo 0.5, on their first bounce, where they
 /// carry the most light; this one lets every path make four bounces and then ends it by what it still carries.
 /// Each sample costs more rays and has less noise.
@@ -29,7 +29,7 @@ public class RoulettePathTracer(Scene scene) : Kernel(scene)
             }
             if (!Scene.PathMayContinue(depth)) return radiance;
             Lobe lobe = material.ChooseLobe(rng.RandomFloat());
-            // the one change: Russian roulette by what the path carries after this bounce, from the fifth bounce on
+            // this step: Russian roulette by what the path carries after this bounce, from the fifth bounce on
             throughput *= material.albedo;
             float survival = RussianRoulette.Survival(throughput, depth + 1);
             if (rng.RandomFloat() >= survival) return radiance;

@@ -4,11 +4,11 @@ using static PathTracing.RTTools;
 namespace PathTracing.Kernels;
 
 /// <summary>
-/// The path tracer of the course's variance-reduction lecture, which follows this one: the loop of
-/// <see cref="IterativePathTracer"/> with next event estimation (at each diffuse vertex, Method 2's shadow ray to a
-/// random point on a light), bounces drawn by the cosine (importance sampling), and multiple importance sampling to
-/// weigh the two ways a path can find a light, as Mitsuba's <c>path</c> integrator does. The same image as the
-/// other path tracers, with far less noise where lights are small.
+/// The path tracer of the course's variance-reduction lecture, which follows this one, and the ladder's last step:
+/// <see cref="NextEventNoMisPathTracer"/> with one change: multiple importance sampling weighs the two ways a path can find a
+/// light, the light sample and the bounce, so that each counts where it is good and nothing is counted twice. With
+/// cosine-weighted bounces, Russian roulette by throughput and next event estimation, as Mitsuba's <c>path</c> integrator
+/// does. The same image as the other path tracers, with far less noise where lights are small.
 /// </summary>
 /// <remarks>
 /// A light is found two ways. Light sampling picks a point with density p_light (<see cref="Scene.LightPdf(in Ray)"/>, per unit
@@ -16,9 +16,8 @@ namespace PathTracing.Kernels;
 /// heuristic, w = p^2 / (p_light^2 + p_bsdf^2), so the two weights of any one path add up to one and the sum is unbiased:
 /// light sampling wins for small, distant lights, the bounce for large, close ones. A light seen by the camera or after a
 /// mirror or glass, which light sampling cannot find, counts in full; so does the environment, which it does not sample.
-/// Russian roulette and the depth limit are the other path tracers' (<see cref="PathTracer"/>).
 /// </remarks>
-[Kernel("pathtracer.nee", "Path tracer with next event estimation and MIS (the variance-reduction lecture)", Order = 7)]
+[Kernel("pathtracer.nee", "Ladder 4: + MIS, next event estimation weighed against the bounce (the variance-reduction lecture)", Order = 7)]
 public class NextEventPathTracer(Scene scene) : Kernel(scene)
 {
     public override Vector3 Sample(Ray ray, ref Rng rng)
@@ -35,6 +34,7 @@ public class NextEventPathTracer(Scene scene) : Kernel(scene)
             Material material = Scene.GetMaterial(ray);
             if (material.isLight)
             {
+                // this step: a light found by a bounce counts too, weighed against light sampling (as the light sample is, LightSampled)
                 radiance += throughput * Scene.Emittance(ray) * BounceWeight(bouncePdf, Scene.LightPdf(ray));
                 if (!material.Reflects) return radiance;
             }
@@ -46,10 +46,11 @@ public class NextEventPathTracer(Scene scene) : Kernel(scene)
                 // next event estimation: the light this vertex gets straight from a light, before the path goes on
                 if (Scene.lightCount > 0) radiance += throughput * LightSampled(ray, material, ref rng);
             }
-            // Russian roulette (slide 36), as in PathTracer
-            float survival = material.SurvivalProbability;
+            // Russian roulette by throughput (RoulettePathTracer)
+            throughput *= material.albedo;
+            float survival = RussianRoulette.Survival(throughput, depth + 1);
             if (rng.RandomFloat() >= survival) return radiance;
-            throughput *= material.albedo / survival;
+            throughput /= survival;
             switch (lobe)
             {
                 case Lobe.Mirror:
@@ -63,8 +64,7 @@ public class NextEventPathTracer(Scene scene) : Kernel(scene)
                     bouncePdf = 0;
                     continue;
             }
-            // a cosine-distributed bounce: BRDF (albedo / pi) times cos_i over the density cos_i / pi leaves the albedo,
-            // which is already in the throughput
+            // BRDF (albedo / pi) times cos_i over the density cos_i / pi is the albedo, already in the throughput
             Vector3 R = CosineWeightedDiffuseReflection(ray.N, ref rng);
             bouncePdf = CosineWeightedPdf(Vector3.Dot(ray.N, R));
             Vector3 I = ray.I;
@@ -74,15 +74,12 @@ public class NextEventPathTracer(Scene scene) : Kernel(scene)
     }
 
     /// <summary>
-    /// Method 2's estimate at the diffuse hit of <paramref name="ray"/> (see <see cref="Method2"/>), weighed against the
-    /// bounce that could have found the same point: BRDF * Le * cos_i / p_light * w_light.
+    /// Method 2's estimate at the diffuse hit of <paramref name="ray"/> (see <see cref="NextEventNoMisPathTracer"/>), weighed against
+    /// the bounce that could have found the same point: BRDF * Le * cos_i / p_light * w_light.
     /// </summary>
     private Vector3 LightSampled(in Ray ray, Material material, ref Rng rng)
     {
-        if (!Method2.VisibleLight(Scene, ray, ref rng, out LightSample light)) return BLACK;
-        float lightPdf = Scene.LightPdf(light.dist, light.LIGHTAREA, light.cos_o);
-        // a light point closer than 1e-19 (its squared distance below float's range) has no finite estimate: none
-        if (!(lightPdf > 0)) return BLACK;
+        if (!NextEventEstimation.VisibleLight(Scene, ray, ref rng, out LightSample light, out float lightPdf)) return BLACK;
         float bsdfPdf = CosineWeightedPdf(light.cos_i);
         return material.diffuse * INVPI * light.lightColor * (light.cos_i / lightPdf * Weight(lightPdf, bsdfPdf));
     }
