@@ -22,7 +22,7 @@ public class Method2(Scene scene) : DirectLightKernel(scene)
         return direct;
     }
 
-    /// <summary>The listing of slide 22: its first lines, up to the shadow ray, are <see cref="VisibleLight"/>.</summary>
+    /// <summary>The listing of slide 22: its first lines, up to the shadow ray, are <see cref="VisibleLight(Scene, in Ray, ref Rng, out LightSample)"/>.</summary>
     protected virtual Vector3 AreaLight(in Ray ray, Material material, ref Rng rng)
     {
         // construct vector to random point on light; if it is in front, trace shadow ray
@@ -38,11 +38,17 @@ public class Method2(Scene scene) : DirectLightKernel(scene)
     /// light is behind the surface point or faces away from it, or a shadow ray finds something in between. Next event
     /// estimation takes its light samples here too.
     /// </summary>
-    public static bool VisibleLight(Scene scene, in Ray ray, ref Rng rng, out LightSample sample)
+    public static bool VisibleLight(Scene scene, in Ray ray, ref Rng rng, out LightSample sample) =>
+        VisibleLight(scene, ray, scene.RandomPointOnLight(ref rng), out sample);
+
+    /// <summary>
+    /// The same for a point <paramref name="light"/> picked another way: next event estimation's (<see cref="NextEventEstimation"/>),
+    /// which picks a point on a sphere light by the cone the sphere subtends.
+    /// </summary>
+    public static bool VisibleLight(Scene scene, in Ray ray, in LightPoint light, out LightSample sample)
     {
         Vector3 I = ray.I;
         // construct vector to random point on light
-        LightPoint light = scene.RandomPointOnLight(ref rng);
         Vector3 L = light.P - I;
         float dist = L.Length();
         L /= dist;

@@ -4,9 +4,10 @@ using PathTracing.Acceleration;
 namespace PathTracing;
 
 /// <summary>
-/// The engine behind <see cref="Scene.RandomPointOnLight"/> and <see cref="Scene.LightPdf(in Ray)"/>: each object whose
+/// The engine behind <see cref="Scene.RandomPointOnLight(ref Rng)"/> and <see cref="Scene.LightPdf(in Ray)"/>: each object whose
 /// material emits is one light, however many primitives it has (a mesh, a box, a disk), as in Mitsuba, and a point is
-/// picked on it by area.
+/// picked on it by area; for next event estimation a light that is one sphere is picked by the cone it subtends
+/// (<see cref="SphereCone"/>) from a point outside it.
 /// </summary>
 /// <remarks>
 /// Light i's primitives are <c>primitives[start[i] .. start[i + 1])</c>, their areas added up along the way in
@@ -23,6 +24,8 @@ internal sealed class LightTable
     private readonly float[] areas;
     /// <summary>Per object, the whole area of the light it is (0 for an object that does not emit).</summary>
     private readonly float[] objectLightArea;
+    /// <summary>Per object, the primitive of a light that is one sphere (sampled by its cone where it can be), else -1.</summary>
+    private readonly int[] objectSphere;
 
     /// <summary>
     /// The lights in the order of their first primitives in BVH order (so that a scene whose lights are one primitive each
@@ -41,6 +44,8 @@ internal sealed class LightTable
         var running = new List<double>();
         var lightAreas = new List<float>();
         objectLightArea = new float[materials.Length];
+        objectSphere = new int[materials.Length];
+        Array.Fill(objectSphere, -1);
         // (an object's primitives are its own material's: SceneGeometry gives each object the material of its own index)
         var order = Enumerable.Range(0, materials.Length).Where(o => byObject[o] != null).OrderBy(o => byObject[o]![0]);
         foreach (int o in order)
@@ -55,6 +60,7 @@ internal sealed class LightTable
             starts.Add(prims.Count);
             lightAreas.Add((float)area);
             objectLightArea[o] = (float)area;
+            if (byObject[o]!.Count == 1 && geometry.Primitives[byObject[o]![0]].Kind == PrimitiveKind.Sphere) objectSphere[o] = byObject[o]![0];
         }
         start = starts.ToArray();
         primitives = prims.ToArray();
@@ -65,10 +71,38 @@ internal sealed class LightTable
     /// <summary>How many lights there are (<see cref="Scene.lightCount"/>).</summary>
     public int Count => areas.Length;
 
-    /// <summary>See <see cref="Scene.RandomPointOnLight"/>.</summary>
-    public LightPoint RandomPointOnLight(ref Rng rng)
+    /// <summary>See <see cref="Scene.RandomPointOnLight(ref Rng)"/>.</summary>
+    public LightPoint RandomPointOnLight(ref Rng rng) => PointByArea(rng.NextInt(areas.Length), ref rng);
+
+    /// <summary>See <see cref="Scene.RandomPointOnLight(Vector3, ref Rng)"/>.</summary>
+    public LightPoint RandomPointOnLight(Vector3 seenFrom, ref Rng rng)
     {
         int pick = rng.NextInt(areas.Length);
+        int prim = primitives[start[pick]];
+        ref readonly PrimitiveInfo info = ref geometry.Infos[prim];
+        if (!ConeOf(info.ObjIdx, seenFrom, out SphereCone cone)) return PointByArea(pick, ref rng);
+        float r1 = rng.RandomFloat(), r2 = rng.RandomFloat();
+        Vector3 point = cone.Sample(r1, r2, out Vector3 normal);
+        if (info.Inward) normal = -normal;
+        return new LightPoint(point, normal, areas[pick], materials[info.Material].emittance, info.ObjIdx);
+    }
+
+    /// <summary>The cone in which object <paramref name="objIdx"/>, a light that is one sphere, is seen from <paramref name="from"/>; false for any other light, or from inside the sphere.</summary>
+    private bool ConeOf(int objIdx, Vector3 from, out SphereCone cone)
+    {
+        int sphere = objectSphere[objIdx];
+        if (sphere < 0)
+        {
+            cone = default;
+            return false;
+        }
+        ref readonly Primitive p = ref geometry.Primitives[sphere];
+        return SphereCone.From(from, p.A, p.RadiusSquared, out cone);
+    }
+
+    /// <summary>A point uniformly on the area of light <paramref name="pick"/>.</summary>
+    private LightPoint PointByArea(int pick, ref Rng rng)
+    {
         int first = start[pick], count = start[pick + 1] - first;
         int prim = primitives[count == 1 ? first : first + ByArea(first, count, UniformDouble(ref rng))];
         ref readonly Primitive p = ref geometry.Primitives[prim];
@@ -129,9 +163,14 @@ internal sealed class LightTable
         if (!ray.Hit || ray.PrimIdx < 0) return 0;
         ref readonly PrimitiveInfo info = ref geometry.Infos[ray.PrimIdx];
         if (!materials[info.Material].isLight) return 0;
+        if (ConeOf(info.ObjIdx, ray.O, out SphereCone cone)) return cone.Pdf / areas.Length;
         float cos_o = MathF.Abs(Vector3.Dot(geometry.GeometricNormal(ray.PrimIdx, ray.I), ray.D));
         return LightPdf(ray.t, objectLightArea[info.ObjIdx], cos_o);
     }
+
+    /// <summary>See <see cref="Scene.LightPdf(Vector3, in LightPoint, float, float)"/>.</summary>
+    public float LightPdf(Vector3 seenFrom, in LightPoint light, float distance, float cos_o) =>
+        ConeOf(light.objIdx, seenFrom, out SphereCone cone) ? cone.Pdf / areas.Length : LightPdf(distance, light.LIGHTAREA, cos_o);
 
     /// <summary>See <see cref="Scene.LightPdf(float, float, float)"/>.</summary>
     public float LightPdf(float distance, float lightArea, float cos_o) => distance * distance / (areas.Length * lightArea * cos_o);

@@ -10,7 +10,7 @@ public sealed record SceneObject(Shape Shape, Material Material, string Name);
 /// <summary>
 /// The slides' <c>Scene</c>: objects, lights and a camera, and what a kernel asks of them: <see cref="Intersect"/> (the
 /// nearest hit), <see cref="IsOccluded"/> (any hit, for shadow rays), <see cref="GetMaterial(in Ray)"/>,
-/// <see cref="Emittance"/>, and for light sampling <see cref="RandomPointOnLight"/>, <see cref="lightCount"/> and
+/// <see cref="Emittance"/>, and for light sampling <see cref="RandomPointOnLight(ref Rng)"/>, <see cref="lightCount"/> and
 /// <see cref="LightPdf(in Ray)"/>. Add objects; the first kernel built on the scene calls <see cref="Prepare"/>, after
 /// which the scene is read-only and safe to share between threads.
 /// </summary>
@@ -127,17 +127,35 @@ public sealed class Scene
     public LightPoint RandomPointOnLight(ref Rng rng) => lights.RandomPointOnLight(ref rng);
 
     /// <summary>
-    /// The density per unit solid angle, seen from <c>ray.O</c>, with which light sampling (<see cref="RandomPointOnLight"/>)
-    /// picks the point <paramref name="ray"/> hit: 1 / lightCount for the light, 1 / LIGHTAREA (the whole light's) for the point on it, and
-    /// dist^2 / cos_o from area to solid angle (slide 43's solid angle, turned round). 0 where the ray hit no light.
-    /// A path tracer with multiple importance sampling weighs a path that found a light by itself against light sampling by it.
+    /// Next event estimation's light sample for the surface point <paramref name="I"/>: a light picked as by
+    /// <see cref="RandomPointOnLight(ref Rng)"/> (probability 1 / lightCount), and a point on it chosen for I. On a light that is a
+    /// sphere, from outside it, the point is seen along a direction uniform in the cone the sphere subtends (pbrt's and Mitsuba's
+    /// way: no point on the far side, hidden, and none crowded at the rim); on any other light, uniformly by area. Its density is
+    /// <see cref="LightPdf(Vector3, in LightPoint, float, float)"/>. Call only when <see cref="lightCount"/> is not zero.
+    /// </summary>
+    public LightPoint RandomPointOnLight(Vector3 I, ref Rng rng) => lights.RandomPointOnLight(I, ref rng);
+
+    /// <summary>
+    /// The density per unit solid angle, seen from <c>ray.O</c>, with which next event estimation's light sampling
+    /// (<see cref="RandomPointOnLight(Vector3, ref Rng)"/>) picks the point <paramref name="ray"/> hit: 1 / lightCount for the light,
+    /// and for the point on it, on a sphere seen from outside 1 / (2 pi (1 - cos theta_max)), the cone's; on any other light
+    /// 1 / LIGHTAREA (the whole light's) times dist^2 / cos_o from area to solid angle (slide 43's solid angle, turned round).
+    /// 0 where the ray hit no light. A path tracer with multiple importance sampling weighs a path that found a light by itself
+    /// against light sampling by it.
     /// </summary>
     public float LightPdf(in Ray ray) => lights.LightPdf(in ray);
 
     /// <summary>
-    /// The same density for a point of a light of whole area <paramref name="lightArea"/> at <paramref name="distance"/>, its
-    /// cosine towards the viewer <paramref name="cos_o"/>: dist^2 / (lightCount LIGHTAREA cos_o). Light sampling weighs its
-    /// own samples by this too, so that both ways of finding a light use one density.
+    /// The same density for the point <paramref name="light"/> that <see cref="RandomPointOnLight(Vector3, ref Rng)"/> picked for
+    /// <paramref name="I"/>, at <paramref name="distance"/> from it and with cosine <paramref name="cos_o"/> towards it: the one by
+    /// which next event estimation divides its estimate.
+    /// </summary>
+    public float LightPdf(Vector3 I, in LightPoint light, float distance, float cos_o) => lights.LightPdf(I, in light, distance, cos_o);
+
+    /// <summary>
+    /// The density per unit solid angle of slide 22's light sampling (<see cref="RandomPointOnLight(ref Rng)"/>, by area) for a point
+    /// of a light of whole area <paramref name="lightArea"/> at <paramref name="distance"/>, its cosine towards the viewer
+    /// <paramref name="cos_o"/>: dist^2 / (lightCount LIGHTAREA cos_o), the inverse of Method 2's lightCount * solidAngle.
     /// </summary>
     public float LightPdf(float distance, float lightArea, float cos_o) => lights.LightPdf(distance, lightArea, cos_o);
 

@@ -77,12 +77,14 @@ public class NextEventTests(ITestOutputHelper output)
     }
 
     /// <summary>
-    /// <see cref="Scene.LightPdf(in Ray)"/> is the density of light sampling, measured two ways from a point among the lights of the
-    /// <c>mixed</c> scene (a rectangle, two spheres, four triangles of a mesh, and a mirror and a glass ball in the way): the solid
+    /// <see cref="Scene.LightPdf(in Ray)"/> is the density of next event estimation's light sampling
+    /// (<see cref="Scene.RandomPointOnLight(Vector3, ref Rng)"/>), measured two ways from a point among the lights of the
+    /// <c>mixed</c> scene (a rectangle, a sphere, four triangles of a mesh, and a mirror and a glass ball in the way): the solid
     /// angle of the lights' fronts in sight is 4 pi times the share of uniform directions that meet one, and it is also the mean
     /// over light samples of 1 / LightPdf for each sampled point in sight (each has density LightPdf, so each stands for that
     /// much solid angle). Both estimates are bounded, so their standard errors hold; |z| &lt; 4 at 2^20 samples each (a
-    /// correct density fails it with probability 6e-5). Measured: z 0.76; with a sphere light's cosine left out of the density, z 17.
+    /// correct density fails it with probability 6e-5). The density the light sample is divided by,
+    /// <see cref="Scene.LightPdf(Vector3, in LightPoint, float, float)"/>, is the same number. Measured: z 0.96; with the bounce given the area density for a sphere light, the two densities differ at the first sample that meets the sphere.
     /// </summary>
     [Fact]
     public void LightPdf_is_the_density_with_which_light_sampling_picks_a_direction()
@@ -103,14 +105,16 @@ public class NextEventTests(ITestOutputHelper output)
         double sum = 0, sumOfSquares = 0;
         for (int i = 0; i < n; i++)
         {
-            LightPoint light = scene.RandomPointOnLight(ref rng);
+            LightPoint light = scene.RandomPointOnLight(x, ref rng);
             Vector3 L = light.P - x;
             float dist = L.Length();
             L /= dist;
-            if (light.Cosine(-L) <= 0) continue;
+            float cos_o = light.Cosine(-L);
+            if (cos_o <= 0) continue;
             var ray = new Ray(x, L, dist * 1.001f);
             scene.Intersect(ref ray);
             if (ray.objIdx != light.objIdx || ray.t < dist * 0.999f) continue; // something is in the way
+            Assert.Equal(scene.LightPdf(ray), scene.LightPdf(x, light, dist, cos_o), 1e-3f * scene.LightPdf(ray));
             double solidAngle = 1 / scene.LightPdf(ray);
             sum += solidAngle;
             sumOfSquares += solidAngle * solidAngle;

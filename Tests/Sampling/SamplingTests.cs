@@ -122,6 +122,63 @@ public class SamplingTests
         Assert.True(statistic > Threshold, $"chi-square {statistic:F1} should exceed {Threshold:F1}");
     }
 
+    /// <summary>
+    /// <see cref="SphereCone"/>: every point it picks lies on the sphere, on the side the viewer sees, with the outward normal; the
+    /// directions to them are uniform in the cone (equal bins of 1 - cos theta over [0, 1 - cos theta_max] and of phi, by the same
+    /// chi-square test), and <see cref="SphereCone.Pdf"/> is one over the cone's solid angle 2 pi (1 - cos theta_max), computed here in
+    /// double precision. From far (a sphere of 0.6 degrees, where 1 - cos theta_max is 5e-5 and a float computed as 1 - cos would keep
+    /// two digits), from close by, and from just outside.
+    /// </summary>
+    [Theory]
+    [InlineData(0.01f, 1, 0.3f, -0.8f, 0.52f)]
+    [InlineData(0.5f, 1, 0, 0, -1)]
+    [InlineData(0.9f, 1, 1, 0, 0)]
+    [InlineData(0.999f, 1, -0.6f, 0.6f, -0.53f)]
+    public void SphereCone_picks_points_seen_along_directions_uniform_in_the_cone(float radius, float distance, float x, float y, float z)
+    {
+        Vector3 centre = new(0.3f, -1.2f, 2), axis = Vector3.Normalize(new Vector3(x, y, z)), from = centre - distance * axis;
+        Assert.True(SphereCone.From(from, centre, radius * radius, out SphereCone cone));
+        double sin2 = (double)radius * radius / ((double)distance * distance), oneMinusCosMax = 1 - Math.Sqrt(1 - sin2);
+        Assert.Equal(1 / (2 * Math.PI * oneMinusCosMax), cone.Pdf, 1e-5 * cone.Pdf);
+        Basis(axis, out Vector3 T, out Vector3 B);
+        var counts = new int[ThetaBins, PhiBins];
+        var rng = new Rng(16UL);
+        for (int i = 0; i < Samples; i++)
+        {
+            Vector3 P = cone.Sample(rng.RandomFloat(), rng.RandomFloat(), out Vector3 normal);
+            // on the sphere, to within a few float steps of the coordinates
+            Assert.InRange(((P - centre).Length() - radius) / (1e-6f * (centre.Length() + distance)), -4, 4);
+            Assert.InRange(normal.Length(), 1 - 1e-5f, 1 + 1e-5f);
+            Assert.True(Vector3.Dot(normal, Vector3.Normalize(P - centre)) > 1 - 1e-5f, $"normal {normal} is not outward at {P}");
+            Vector3 d = P - from;
+            // seen from outside: the front of the sphere at P faces the viewer (up to rounding at the rim)
+            Assert.True(Vector3.Dot(normal, d) <= 1e-3f * radius, $"point {P} is on the far side");
+            double length = Math.Sqrt((double)d.X * d.X + (double)d.Y * d.Y + (double)d.Z * d.Z);
+            double along = (d.X * (double)axis.X + d.Y * (double)axis.Y + d.Z * (double)axis.Z) / length;
+            double across = Math.Sqrt(Math.Max(0, 1 - along * along));
+            // 1 - cos theta as sin^2 / (1 + cos), from the component across the axis, to keep its digits for a narrow cone
+            double perpendicular = Vector3.Cross(d, axis).Length() / length;
+            double oneMinusCos = perpendicular * perpendicular / (1 + along);
+            double share = Math.Clamp(oneMinusCos / oneMinusCosMax, 0, 1 - 1e-9);
+            double phi = Math.Atan2(Vector3.Dot(d, B), Vector3.Dot(d, T));
+            if (phi < 0) phi += 2 * Math.PI;
+            Assert.True(across <= Math.Sqrt(sin2) * (1 + 1e-3) + 1e-6, $"direction outside the cone: sin theta {across}");
+            counts[(int)(share * ThetaBins), Math.Min(PhiBins - 1, (int)(phi / (2 * Math.PI) * PhiBins))]++;
+        }
+        double expected = (double)Samples / (ThetaBins * PhiBins), statistic = 0;
+        foreach (int count in counts) statistic += (count - expected) * (count - expected) / expected;
+        AssertChiSquare(statistic);
+    }
+
+    /// <summary>A point inside a sphere, or on it, sees no cone: next event estimation then samples the sphere by area.</summary>
+    [Fact]
+    public void SphereCone_has_no_cone_from_inside()
+    {
+        Assert.False(SphereCone.From(new Vector3(0.1f, 0, 0), Vector3.Zero, 1, out _));
+        Assert.False(SphereCone.From(new Vector3(1, 0, 0), Vector3.Zero, 1, out _));
+        Assert.True(SphereCone.From(new Vector3(1.001f, 0, 0), Vector3.Zero, 1, out _));
+    }
+
     private delegate Vector3 Sampler(ref Rng rng);
 
     private static double Threshold => ChiSquared.InvCDF(ThetaBins * PhiBins - 1, 1 - 1e-6);
