@@ -29,14 +29,14 @@ public class ConvergenceTests(ITestOutputHelper output)
 
     /// <summary>
     /// How many times <paramref name="worse"/>'s squared error is <paramref name="better"/>'s, each rendering its scene's camera at
-    /// the reference's size with <paramref name="spp"/> samples per pixel (seed 3), against <paramref name="reference"/> over the
+    /// the reference's size with <paramref name="spp"/> samples per pixel (seed 3 unless given), against <paramref name="reference"/> over the
     /// pixels whose reference is below 1 (those that see the light are left out: there all kernels share the same pixel-area noise).
     /// </summary>
-    internal static double SquaredErrorRatio(IKernel worse, IKernel better, string reference, int spp)
+    internal static double SquaredErrorRatio(IKernel worse, IKernel better, string reference, int spp, uint seed = 3)
     {
         Image expected = TestData.Reference(reference);
-        Image a = FrameRenderer.Render(worse, worse.Scene.Camera, expected.Width, expected.Height, spp, seed: 3).ToImage();
-        Image b = FrameRenderer.Render(better, better.Scene.Camera, expected.Width, expected.Height, spp, seed: 3).ToImage();
+        Image a = FrameRenderer.Render(worse, worse.Scene.Camera, expected.Width, expected.Height, spp, seed).ToImage();
+        Image b = FrameRenderer.Render(better, better.Scene.Camera, expected.Width, expected.Height, spp, seed).ToImage();
         double ea = 0, eb = 0;
         for (int i = 0; i < expected.Pixels.Length; i++)
         {

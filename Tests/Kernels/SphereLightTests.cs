@@ -44,22 +44,10 @@ public class SphereLightTests(ITestOutputHelper output)
     public void Sampling_a_large_close_sphere_light_by_its_cone_has_lower_variance()
     {
         Scene scene = NextEventTests.Lit("sphere");
-        double area = MeanVariance(FrameRenderer.Render(new Method2(scene), scene.Camera, 64, 64, 64, seed: 23));
-        double cone = MeanVariance(FrameRenderer.Render(new Method2ByCone(scene), scene.Camera, 64, 64, 64, seed: 23));
+        double area = LadderTests.MeanVariance(FrameRenderer.Render(new Method2(scene), scene.Camera, 64, 64, 64, seed: 23));
+        double cone = LadderTests.MeanVariance(FrameRenderer.Render(new Method2ByCone(scene), scene.Camera, 64, 64, 64, seed: 23));
         output.WriteLine($"sphere: mean variance of the mean by area {area:E3}, by cone {cone:E3}: {area / cone:F2} times lower");
         Assert.True(area / cone > 10, $"cone sampling's variance is only {area / cone:F2} times lower than area sampling's");
-    }
-
-    private static double MeanVariance(Accumulator image)
-    {
-        double sum = 0;
-        for (int y = 0; y < image.Height; y++)
-            for (int x = 0; x < image.Width; x++)
-            {
-                Vector3 v = image.VarianceOfMean(x, y);
-                sum += v.X + v.Y + v.Z;
-            }
-        return sum / (3.0 * image.Width * image.Height);
     }
 }
 
