@@ -48,7 +48,11 @@ internal static class BenchCommand
         {
             scene, kernel, all, size, seconds, warmup, threads, spf, seed,
         };
-        command.SetAction(result => Cli.Guard(context, () => Execute(context,
+        EfficiencyBench.Options efficiency = EfficiencyBench.AddTo(command);
+        command.SetAction(result => Cli.Guard(context, () => efficiency.Asked(result)
+            ? EfficiencyBench.Execute(context, result, efficiency, result.GetValue(scene) ?? "cornell", result.GetValue(kernel), result.GetValue(all), result.GetValue(size),
+                result.GetValue(seconds) ?? TimeSpan.FromSeconds(5), result.GetValue(warmup) ?? TimeSpan.FromSeconds(1), result.GetValue(threads), result.GetValue(spf) ?? 1, result.GetValue(seed))
+            : Execute(context,
             result.GetValue(scene) ?? "cornell", result.GetValue(kernel), result.GetValue(all), result.GetValue(size),
             result.GetValue(seconds) ?? TimeSpan.FromSeconds(5), result.GetValue(warmup) ?? TimeSpan.FromSeconds(1),
             result.GetValue(threads), result.GetValue(spf) ?? 1, result.GetValue(seed))));
