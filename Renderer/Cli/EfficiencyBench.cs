@@ -26,8 +26,8 @@ internal sealed record EfficiencyResult(string Kernel, int SamplesPerPixel, doub
 /// <summary>
 /// <c>bench --efficiency</c>: what each step of the ladder buys (docs/KERNELS.md). Per kernel on a scene, the samples per second,
 /// the variance of one sample against a converged reference (the mean over the pixel values below 1 of the squared difference
-/// from the reference, times the samples per pixel; the light seen directly is left out, where every kernel has the same
-/// noise of the pixel's area), and the efficiency 1 / (variance x processor time per sample), the last two relative to the
+/// from the reference, times the samples per pixel, on the image of the first <see cref="VarianceSpp"/> samples per pixel; the
+/// light seen directly is left out, where every kernel has the same noise of the pixel's area), and the efficiency 1 / (variance x processor time per sample), the last two relative to the
 /// slides' path tracer. The reference is Mitsuba's converged image where the scene has one at that size (<c>cornell</c>:
 /// <c>cbox-boxes.path.pfm</c>), else a long <c>pathtracer.nee</c> render, cached.
 /// </summary>
@@ -64,7 +64,14 @@ internal static class EfficiencyBench
         return options;
     }
 
-    public const int DefaultReferenceSpp = 2048;
+    public const int DefaultReferenceSpp = 4096;
+
+    /// <summary>
+    /// The samples per pixel whose image the variance is measured on; later frames count only for the speed. A reference's own
+    /// noise adds to the squared error as if it were the render's, more the more samples the render has: Mitsuba's of 8192 spp
+    /// added a tenth to pathtracer.nee's variance at 900 spp, and adds 1/64 of a like kernel's at 128.
+    /// </summary>
+    public const int VarianceSpp = 128;
 
     public static int Execute(CliContext context, ParseResult parsed, Options options, string sceneName, string? kernelName, bool all,
         ImageSize? requestedSize, TimeSpan measured, TimeSpan warmup, int? threads, int samplesPerFrame, uint seed)
@@ -126,19 +133,21 @@ internal static class EfficiencyBench
         }
         while (clock.Elapsed < warmup && !cancel.IsCancellationRequested);
         TimeSpan warmedUp = clock.Elapsed;
-        var image = new Accumulator(size.Width, size.Height);
+        Accumulator image = new(size.Width, size.Height), later = new(size.Width, size.Height);
         TimeSpan cpuBefore = Process.GetCurrentProcess().TotalProcessorTime;
         var measuring = Stopwatch.StartNew();
         long rays = 0;
         do
         {
-            rays += FrameRenderer.RenderFrame(kernel, kernel.Scene.Camera, image, settings, cancel);
-            report((warmedUp + measuring.Elapsed) / (warmedUp + measured), $"{image.SamplesPerPixel} spp");
+            Accumulator into = image.SamplesPerPixel < VarianceSpp ? image : later;
+            rays += FrameRenderer.RenderFrame(kernel, kernel.Scene.Camera, into, settings, cancel);
+            report((warmedUp + measuring.Elapsed) / (warmedUp + measured), $"{image.SamplesPerPixel + later.SamplesPerPixel} spp");
         }
         while (measuring.Elapsed < measured && !cancel.IsCancellationRequested);
-        double seconds = measuring.Elapsed.TotalSeconds, samples = (double)image.SamplesPerPixel * size.Width * size.Height;
+        int spp = image.SamplesPerPixel + later.SamplesPerPixel;
+        double seconds = measuring.Elapsed.TotalSeconds, samples = (double)spp * size.Width * size.Height;
         double cpuSeconds = (Process.GetCurrentProcess().TotalProcessorTime - cpuBefore).TotalSeconds;
-        return new EfficiencyResult(name, image.SamplesPerPixel, samples / seconds, samples / cpuSeconds, rays / samples,
+        return new EfficiencyResult(name, spp, samples / seconds, samples / cpuSeconds, rays / samples,
             VariancePerSample(image, reference, referenceVariance));
     }
 
@@ -246,7 +255,7 @@ internal static class EfficiencyBench
             .Border(context.Interactive ? TableBorder.Rounded : TableBorder.Markdown)
             .Title(Markup.Escape(string.Create(CultureInfo.InvariantCulture,
                 $"bench --efficiency {scene} {size}, {threads} threads, {measured.TotalSeconds:0.###} s a kernel after {warmup.TotalSeconds:0.###} s warm-up, against {reference}")))
-            .Caption(Markup.Escape("variance: of one sample, over the pixel values below 1; efficiency: 1 / (variance x processor time per sample); both relative to " + Yardstick));
+            .Caption(Markup.Escape($"variance: of one sample, from the first {VarianceSpp} spp, over the pixel values below 1; efficiency: 1 / (variance x processor time per sample); both relative to {Yardstick}"));
         table.AddColumn("kernel");
         foreach (string column in new[] { "spp", "Msamples/s", "Msamples/CPU-s", "rays/sample", "variance", "variance x lower", "efficiency x" })
             table.AddColumn(new TableColumn(column).RightAligned());
