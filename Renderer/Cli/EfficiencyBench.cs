@@ -2,6 +2,7 @@ using System.CommandLine;
 using System.Diagnostics;
 using System.Globalization;
 using System.Security.Cryptography;
+using PathTracing.Assignments;
 using PathTracing.Imaging;
 using PathTracing.Kernels;
 using PathTracing.Rendering.Window;
@@ -77,9 +78,9 @@ internal static class EfficiencyBench
         ImageSize? requestedSize, TimeSpan measured, TimeSpan warmup, int? threads, int samplesPerFrame, uint seed)
     {
         if (all && kernelName is not null) throw new CliException(ExitCodes.Usage, "--all and --kernel: give one or the other");
-        Scene scene = SceneSetup.LoadScene(sceneName, context.Error);
-        SceneSetup.RegisterKernels();
-        IReadOnlyList<string> kernels = Kernels(scene, kernelName, all);
+        Scene scene = LoadScene(sceneName, context);
+        KernelRegistry.AddAssembly(typeof(AssignmentsAssembly).Assembly);
+        IReadOnlyList<string> kernels = Kernels(kernelName, all);
         ImageSize size = requestedSize ?? new ImageSize(scene.DefaultWidth, scene.DefaultHeight);
         MemoryCheck.Check(size, requestedSize, sceneName);
         int threadsUsed = Math.Min(threads ?? Environment.ProcessorCount, Environment.ProcessorCount);
@@ -108,16 +109,31 @@ internal static class EfficiencyBench
         return ctrlC.ExitCode(ctrlC.Token.IsCancellationRequested);
     }
 
+    /// <summary>The scene, loaded and prepared as <c>render</c> and <c>bench</c> load theirs, with their messages and exit codes.</summary>
+    private static Scene LoadScene(string sceneName, CliContext context) => SceneSetup.LoadScene(sceneName, context.Error);
+
     /// <summary>The yardstick first, then the kernel asked for, or every path tracer of the framework (with --all: every kernel that estimates all light).</summary>
-    private static IReadOnlyList<string> Kernels(Scene scene, string? kernelName, bool all)
+    private static IReadOnlyList<string> Kernels(string? kernelName, bool all)
     {
         var names = new List<string> { Yardstick };
-        if (kernelName is not null) names.Add(SceneSetup.KernelName(scene, kernelName));
+        if (kernelName is not null) names.Add(Registered(kernelName));
         else
             names.AddRange(KernelRegistry.All.Select(k => k.Name).Where(name => all
                 ? ReferenceImages.EstimateOf(name) == LightEstimate.FullLight
                 : name.StartsWith(Yardstick, StringComparison.OrdinalIgnoreCase)));
         return names.Distinct(StringComparer.OrdinalIgnoreCase).ToArray();
+    }
+
+    private static string Registered(string name)
+    {
+        try
+        {
+            return KernelRegistry.Get(name).Name;
+        }
+        catch (KeyNotFoundException e)
+        {
+            throw new CliException(ExitCodes.Usage, $"--kernel: {e.Message}", e);
+        }
     }
 
     private static EfficiencyResult Measure(IKernel kernel, string name, ImageSize size, RenderSettings settings, TimeSpan warmup,
