@@ -137,8 +137,8 @@ public class NextEventTests(ITestOutputHelper output)
     /// <summary>
     /// The point of the kernel: at equal samples per pixel on cornell its mean squared error against Mitsuba's converged
     /// path-traced image, over the pixels that do not see the light, is a fraction of the plain path tracer's. Measured:
-    /// the plain one's error is about 200 times this one's at 16 spp with these seeds; the assertion asks for 50, so only a real
-    /// loss of the advantage fails it.
+    /// the plain one's error is about 366 times this one's at 16 spp with these seeds (200 before it played the roulette by
+    /// throughput); the assertion asks for 50, so only a real loss of the advantage fails it.
     /// </summary>
     [Fact]
     public void Has_far_lower_error_than_the_path_tracer_at_equal_samples()
