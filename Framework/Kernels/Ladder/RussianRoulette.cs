@@ -6,9 +6,9 @@ namespace PathTracing.Kernels;
 /// <summary>
 /// Russian roulette by the path's throughput, as Mitsuba 3 plays it (its <c>rr_depth</c> 5): the first four bounces always go
 /// on; from the fifth on a path survives with probability min(largest channel of its throughput, 0.95), and a survivor
-/// carries 1 / survival more. (smallpt also waits five bounces, but then plays by the albedo of the surface.) Slide 36's roulette (<see cref="Material.SurvivalProbability"/>) plays at
-/// every hit by the albedo; this one lets the short paths that carry most of the light live, and ends a path once it
-/// carries little, whatever the surfaces it met.
+/// carries 1 / survival more. Slide 36's roulette (<see cref="Material.SurvivalProbability"/>) plays at every hit by the
+/// albedo; this one lets the short paths that carry most of the light live, and ends a path once it carries little,
+/// whatever the surfaces it met. (smallpt also waits five bounces, but then plays by the albedo of the surface.)
 /// </summary>
 public static class RussianRoulette
 {
