@@ -49,7 +49,7 @@ public sealed class LiveSessionTests : IDisposable
     [Fact]
     public void Number_keys_pick_a_kernel_from_the_registry_and_restart_the_average()
     {
-        // the students' five kernels after the framework's five, as the program registers them: ten kernels for ten keys
+        // the students' five kernels after the framework's eight, as the program registers them: the first ten have a key
         KernelRegistry.AddAssembly(typeof(PathTracing.Assignments.AssignmentsAssembly).Assembly);
         using var session = Session();
         Steps(session, 3);
@@ -65,6 +65,22 @@ public sealed class LiveSessionTests : IDisposable
         Assert.Equal(KernelRegistry.All[8].Name, session.KernelName);
         Assert.True(session.HandleKey(Key.Number0));
         Assert.Equal(KernelRegistry.All[9].Name, session.KernelName);
+    }
+
+    /// <summary>The room sees each step of the next lecture's ladder on a key of its own, in order, after the slides' path tracer on 3.</summary>
+    [Fact]
+    public void Keys_3_to_7_step_through_the_ladder_and_the_students_kernels_follow()
+    {
+        KernelRegistry.AddAssembly(typeof(PathTracing.Assignments.AssignmentsAssembly).Assembly);
+        using var session = Session();
+        string[] ladder = ["pathtracer", "pathtracer.cosine", "pathtracer.roulette", "pathtracer.nee-nomis", "pathtracer.nee", "pathtracer.iterative"];
+        for (int i = 0; i < ladder.Length; i++)
+        {
+            Assert.True(session.HandleKey(Key.Number3 + i));
+            Assert.Equal(ladder[i], session.KernelName);
+        }
+        Assert.True(session.HandleKey(Key.Number9));
+        Assert.Equal("student.method1", session.KernelName);
     }
 
     [Fact]
