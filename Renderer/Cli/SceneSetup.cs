@@ -29,7 +29,7 @@ internal static class SceneSetup
     /// scene file (exit 3) prints as "file:line: problem". The loader's warnings (harmless attributes it
     /// ignores) go to <paramref name="warnings"/>, one line each.
     /// </summary>
-    private static Scene LoadScene(string nameOrPath, TextWriter warnings)
+    internal static Scene LoadScene(string nameOrPath, TextWriter warnings)
     {
         if (!IsBuiltIn(nameOrPath) && !File.Exists(nameOrPath))
             throw new CliException(ExitCodes.Usage,

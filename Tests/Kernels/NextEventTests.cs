@@ -45,6 +45,28 @@ public class NextEventTests(ITestOutputHelper output)
         Assert.True(image.MeanRadiance() > 0.03, "the scene is lit");
     }
 
+    /// <summary>
+    /// Next event estimation without MIS (<see cref="NextEventNoMisPathTracer"/>) passes the same comparison on the same scenes: a
+    /// light found by a diffuse bounce is left out, since the light sample counted it, and one found after the camera, a mirror or
+    /// glass counts in full; the sky always does.
+    /// </summary>
+    [Theory]
+    [InlineData("mixed")]
+    [InlineData("sphere")]
+    [InlineData("mesh")]
+    [InlineData("glass")]
+    [InlineData("mirror")]
+    [InlineData("back")]
+    [InlineData("smooth")]
+    [InlineData("sliver")]
+    public void Without_MIS_it_agrees_with_the_path_tracer_too(string lights)
+    {
+        double worst = Compare(new NextEventNoMisPathTracer(Lit(lights)), out Accumulator image);
+        output.WriteLine($"{lights}: largest block |z| between the iterative path tracer and next event estimation without MIS: {worst:F2}, mean {image.MeanRadiance():F3}");
+        Assert.True(worst < 5, $"a block differs by {worst:F1} standard errors");
+        Assert.True(image.MeanRadiance() > 0.03, "the scene is lit");
+    }
+
     /// <summary>Without the weights (both strategies in full) the same comparison fails.</summary>
     [Fact]
     public void Without_its_weights_it_disagrees_with_the_path_tracer()
@@ -55,12 +77,14 @@ public class NextEventTests(ITestOutputHelper output)
     }
 
     /// <summary>
-    /// <see cref="Scene.LightPdf(in Ray)"/> is the density of light sampling, measured two ways from a point among the lights of the
-    /// <c>mixed</c> scene (a rectangle, two spheres, four triangles of a mesh, and a mirror and a glass ball in the way): the solid
+    /// <see cref="Scene.LightPdf(in Ray)"/> is the density of next event estimation's light sampling
+    /// (<see cref="Scene.RandomPointOnLight(Vector3, ref Rng)"/>), measured two ways from a point among the lights of the
+    /// <c>mixed</c> scene (a rectangle, a sphere, four triangles of a mesh, and a mirror and a glass ball in the way): the solid
     /// angle of the lights' fronts in sight is 4 pi times the share of uniform directions that meet one, and it is also the mean
     /// over light samples of 1 / LightPdf for each sampled point in sight (each has density LightPdf, so each stands for that
     /// much solid angle). Both estimates are bounded, so their standard errors hold; |z| &lt; 4 at 2^20 samples each (a
-    /// correct density fails it with probability 6e-5). Measured: z 0.76; with a sphere light's cosine left out of the density, z 17.
+    /// correct density fails it with probability 6e-5). The density the light sample is divided by,
+    /// <see cref="Scene.LightPdf(Vector3, in LightPoint, float, float)"/>, is the same number. Measured: z 0.96; with the bounce given the area density for a sphere light, the two densities differ at the first sample that meets the sphere.
     /// </summary>
     [Fact]
     public void LightPdf_is_the_density_with_which_light_sampling_picks_a_direction()
@@ -81,14 +105,16 @@ public class NextEventTests(ITestOutputHelper output)
         double sum = 0, sumOfSquares = 0;
         for (int i = 0; i < n; i++)
         {
-            LightPoint light = scene.RandomPointOnLight(ref rng);
+            LightPoint light = scene.RandomPointOnLight(x, ref rng);
             Vector3 L = light.P - x;
             float dist = L.Length();
             L /= dist;
-            if (light.Cosine(-L) <= 0) continue;
+            float cos_o = light.Cosine(-L);
+            if (cos_o <= 0) continue;
             var ray = new Ray(x, L, dist * 1.001f);
             scene.Intersect(ref ray);
             if (ray.objIdx != light.objIdx || ray.t < dist * 0.999f) continue; // something is in the way
+            Assert.Equal(scene.LightPdf(ray), scene.LightPdf(x, light, dist, cos_o), 1e-3f * scene.LightPdf(ray));
             double solidAngle = 1 / scene.LightPdf(ray);
             sum += solidAngle;
             sumOfSquares += solidAngle * solidAngle;
@@ -111,8 +137,8 @@ public class NextEventTests(ITestOutputHelper output)
     /// <summary>
     /// The point of the kernel: at equal samples per pixel on cornell its mean squared error against Mitsuba's converged
     /// path-traced image, over the pixels that do not see the light, is a fraction of the plain path tracer's. Measured:
-    /// the plain one's error is about 200 times this one's at 16 spp with these seeds; the assertion asks for 50, so only a real
-    /// loss of the advantage fails it.
+    /// the plain one's error is about 366 times this one's at 16 spp with these seeds (200 before it played the roulette by
+    /// throughput); the assertion asks for 50, so only a real loss of the advantage fails it.
     /// </summary>
     [Fact]
     public void Has_far_lower_error_than_the_path_tracer_at_equal_samples()
