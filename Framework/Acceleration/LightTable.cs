@@ -1,7 +1,7 @@
 using System.Numerics;
 using PathTracing.Acceleration;
 
-namespace PathTracing;
+namespace PathTracing.Acceleration;
 
 /// <summary>
 /// The engine behind <see cref="Scene.RandomPointOnLight(ref Rng)"/> and <see cref="Scene.LightPdf(in Ray)"/>: each object whose
