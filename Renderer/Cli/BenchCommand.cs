@@ -81,6 +81,7 @@ internal static class BenchCommand
         IProgressDisplay display = ProgressDisplay.For(context);
 
         var results = new List<BenchResult>();
+        var firstTenths = new List<FirstTenth>();
         using var ctrlC = new SignalScope(context);
         foreach (string name in kernels)
         {
@@ -89,7 +90,7 @@ internal static class BenchCommand
             try
             {
                 results.Add(display.Run($"bench {scene.Name} {name}", report =>
-                    Measure(kernel, name, size, settings, warmup, measured, threadsUsed, report, ctrlC.Token)));
+                    Measure(kernel, name, size, settings, warmup, measured, threadsUsed, report, ctrlC.Token, firstTenths.Add)));
             }
             catch (NotImplementedException e) when (all)
             {
@@ -98,13 +99,16 @@ internal static class BenchCommand
             }
         }
         WriteTable(context, scene.Name, size, threadsUsed, samplesPerFrame, warmup, measured, results);
+        FirstTenth.WriteLines(context.Out, firstTenths, results);
         return ctrlC.ExitCode(ctrlC.Token.IsCancellationRequested);
     }
 
     private static BenchResult Measure(IKernel kernel, string name, ImageSize size, RenderSettings settings, TimeSpan warmup,
-        TimeSpan measured, int threadsUsed, Action<double, string> report, CancellationToken cancel)
+        TimeSpan measured, int threadsUsed, Action<double, string> report, CancellationToken cancel, Action<FirstTenth> first)
     {
         var accumulator = new Accumulator(size.Width, size.Height);
+        // The first tenth of a second, as render --time 0.1s has it (after the same warm-up), before bench's own warm-up.
+        first(FirstTenth.Measure(kernel, name, accumulator, settings, threadsUsed));
         TimeSpan total = warmup + measured;
         var clock = Stopwatch.StartNew();
         do

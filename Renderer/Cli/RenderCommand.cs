@@ -79,6 +79,9 @@ internal static class RenderCommand
         int? samples = request.SamplesPerPixel ?? (request.Time is null ? scene.DefaultSamplesPerPixel : null);
         var plan = new RenderPlan(samples, request.Time, request.SamplesPerFrame, job.Seed, request.Threads);
 
+        // A render against the clock starts it warm (Warmup.cs), so its first tenth of a second shows the algorithm, not the JIT.
+        TimeSpan? warmup = request.Time is null ? null
+            : Warmup.Run(kernelName, scene, size, new RenderSettings { Seed = job.Seed, MaxThreads = request.Threads ?? -1 });
         RenderOutcome outcome = ProgressiveRender.Run(kernel, size, plan, ProgressDisplay.For(context), $"{scene.Name} {kernelName} {size}", signals.Token);
         Accumulator accumulator = outcome.Accumulator;
         if (outcome.Interrupted)
@@ -88,6 +91,7 @@ internal static class RenderCommand
         OutputFile.Write(path, accumulator.ToImage(), request.Exposure);
         context.Out.WriteLine(string.Create(CultureInfo.InvariantCulture,
             $"{scene.Name}  {kernelName}  {size}  {accumulator.SamplesPerPixel} spp  {outcome.Elapsed.TotalSeconds:F2} s  " +
+            $"{(warmup is TimeSpan w ? $"(after a {w.TotalSeconds:F2} s warm-up)  " : "")}" +
             $"{ProgressiveRender.MegaRaysPerSecond(outcome.Rays, outcome.Elapsed):F2} Mrays/s  " +
             $"energy {accumulator.MeanRadiance():G6}  -> {path}"));
         return signals.ExitCode(outcome.Interrupted);

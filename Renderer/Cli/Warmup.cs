@@ -1,0 +1,56 @@
+using System.Diagnostics;
+using System.Globalization;
+using System.Runtime;
+using PathTracing.Kernels;
+
+namespace PathTracing.Rendering.Cli;
+
+/// <summary>
+/// What happens before a timed render's clock starts, so that its first tenth of a second shows the algorithm and not
+/// the runtime starting up: the kernel renders small frames of the same view (a quarter of the width and height) into an
+/// accumulator that is thrown away, with a kernel object of its own, so the picture is the same bytes with or without it.
+/// The first frames run the JIT's quick first versions of the methods and start the thread pool's threads; the runtime
+/// then compiles the hot methods again, optimised with what it measured (tiered compilation with dynamic PGO). The
+/// renderer has it start that at once (<c>CallCountingDelayMs</c> 0 in <c>Renderer.csproj</c>, instead of after 100 ms
+/// without new methods), so the warm-up can wait until the JIT has been quiet for <see cref="Quiet"/>, which is then the
+/// sign that the optimised code is in place (docs/PERFORMANCE.md, "The first tenth of a second").
+/// </summary>
+internal static class Warmup
+{
+    /// <summary>Frames rendered at least: the first compiles the quick versions, the second runs them.</summary>
+    public const int MinFrames = 2;
+
+    /// <summary>How long the JIT must have compiled nothing before the warm-up ends.</summary>
+    public static readonly TimeSpan Quiet = TimeSpan.FromSeconds(0.1);
+
+    /// <summary>The longest warm-up: a machine so busy that the JIT is never quiet still gets to render.</summary>
+    public static readonly TimeSpan Longest = TimeSpan.FromSeconds(2);
+
+    /// <summary>
+    /// Whether this process starts tiering up at once (the renderer's runtimeconfig). Elsewhere (the test host) the runtime
+    /// waits until 100 ms pass without new methods before it starts, so a quiet JIT would say nothing, and the warm-up
+    /// renders only its <see cref="MinFrames"/>.
+    /// </summary>
+    public static bool TiersUpAtOnce { get; } =
+        AppContext.GetData("System.Runtime.TieredCompilation.CallCountingDelayMs") is { } value
+        && Convert.ToString(value, CultureInfo.InvariantCulture) == "0";
+
+    /// <summary>Warms up the kernel <paramref name="kernelName"/> on <paramref name="scene"/> for images of <paramref name="size"/>; returns the time it took.</summary>
+    public static TimeSpan Run(string kernelName, Scene scene, ImageSize size, RenderSettings settings)
+    {
+        var clock = Stopwatch.StartNew();
+        IKernel kernel = SceneSetup.CreateKernel(kernelName, scene);
+        var accumulator = new Accumulator(Math.Max(1, size.Width / 4), Math.Max(1, size.Height / 4));
+        RenderSettings frame = settings with { SamplesPerFrame = 1, FirstColumn = 0, EndColumn = int.MaxValue };
+        TimeSpan compiled = JitInfo.GetCompilationTime(), lastCompile = TimeSpan.Zero;
+        for (int frames = 1; ; frames++)
+        {
+            FrameRenderer.RenderFrame(kernel, scene.Camera, accumulator, frame);
+            TimeSpan now = JitInfo.GetCompilationTime();
+            if (now != compiled) (compiled, lastCompile) = (now, clock.Elapsed);
+            if (frames < MinFrames) continue;
+            if (!TiersUpAtOnce || clock.Elapsed - lastCompile >= Quiet || clock.Elapsed >= Longest) break;
+        }
+        return clock.Elapsed;
+    }
+}
