@@ -6,7 +6,7 @@ using PathTracing.Kernels;
 namespace PathTracing.Rendering.Cli;
 
 /// <summary>
-/// The command line: <c>window</c> (the default), <c>render</c>, <c>bench</c> and <c>list</c>. Everything
+/// The command line: <c>window</c> (the default), <c>render</c>, <c>bench</c>, <c>figures</c> and <c>list</c>. Everything
 /// goes through <see cref="Run(string[], CliContext)"/>, so the tests run the program in-process. User
 /// errors print one clear message and exit with a code from <see cref="ExitCodes"/>, never with a stack trace.
 /// </summary>
@@ -47,6 +47,7 @@ public static class Cli
         {
             RenderCommand.Create(context),
             BenchCommand.Create(context),
+            FiguresCommand.Create(context),
             ListCommand.Create(context),
             WindowCommand.Create(context),
         };
