@@ -13,7 +13,9 @@ namespace PathTracing.Rendering.Cli;
 /// then compiles the hot methods again, optimised with what it measured (tiered compilation with dynamic PGO). The
 /// renderer has it start that at once (<c>CallCountingDelayMs</c> 0 in <c>Renderer.csproj</c>, instead of after 100 ms
 /// without new methods), so the warm-up can wait until the JIT has been quiet for <see cref="Quiet"/>, which is then the
-/// sign that the optimised code is in place (docs/PERFORMANCE.md, "The first tenth of a second").
+/// sign that the optimised code is in place (docs/PERFORMANCE.md, "The first tenth of a second"). Quiet means no method
+/// finished compiling and, on Linux, the runtime's compiling thread took no processor time: the path tracer's recursive
+/// <c>Sample</c>, inlined into itself, takes 0.2 s or more to compile, which a pause between finished methods alone missed.
 /// </summary>
 internal static class Warmup
 {
@@ -24,7 +26,7 @@ internal static class Warmup
     public static readonly TimeSpan Quiet = TimeSpan.FromSeconds(0.1);
 
     /// <summary>The longest warm-up: a machine so busy that the JIT is never quiet still gets to render.</summary>
-    public static readonly TimeSpan Longest = TimeSpan.FromSeconds(2);
+    public static readonly TimeSpan Longest = TimeSpan.FromSeconds(3);
 
     /// <summary>
     /// Whether this process starts tiering up at once (the renderer's runtimeconfig). Elsewhere (the test host) the runtime
@@ -42,15 +44,42 @@ internal static class Warmup
         IKernel kernel = SceneSetup.CreateKernel(kernelName, scene);
         var accumulator = new Accumulator(Math.Max(1, size.Width / 4), Math.Max(1, size.Height / 4));
         RenderSettings frame = settings with { SamplesPerFrame = 1, FirstColumn = 0, EndColumn = int.MaxValue };
-        TimeSpan compiled = JitInfo.GetCompilationTime(), lastCompile = TimeSpan.Zero;
+        (TimeSpan Jit, long Worker) compiled = (JitInfo.GetCompilationTime(), CompilingThreadTicks());
+        TimeSpan lastCompile = TimeSpan.Zero;
         for (int frames = 1; ; frames++)
         {
             FrameRenderer.RenderFrame(kernel, scene.Camera, accumulator, frame);
-            TimeSpan now = JitInfo.GetCompilationTime();
+            (TimeSpan Jit, long Worker) now = (JitInfo.GetCompilationTime(), CompilingThreadTicks());
             if (now != compiled) (compiled, lastCompile) = (now, clock.Elapsed);
             if (frames < MinFrames) continue;
             if (!TiersUpAtOnce || clock.Elapsed - lastCompile >= Quiet || clock.Elapsed >= Longest) break;
         }
         return clock.Elapsed;
+    }
+
+    /// <summary>
+    /// The processor time, in clock ticks, that the runtime's tiered compilation thread (".NET Tiered Compilation Worker") has
+    /// taken, from Linux's <c>/proc/self/task</c>; 0 elsewhere, or once the thread has ended (it does when it has had nothing to do).
+    /// </summary>
+    private static long CompilingThreadTicks()
+    {
+        if (!OperatingSystem.IsLinux()) return 0;
+        long ticks = 0;
+        try
+        {
+            foreach (string task in Directory.EnumerateDirectories("/proc/self/task"))
+            {
+                if (!File.ReadAllText(Path.Combine(task, "comm")).StartsWith(".NET Tiered", StringComparison.Ordinal)) continue;
+                string stat = File.ReadAllText(Path.Combine(task, "stat"));
+                // After the name in parentheses: the state is field 3, utime and stime fields 14 and 15.
+                string[] fields = stat[(stat.LastIndexOf(')') + 2)..].Split(' ');
+                ticks += long.Parse(fields[11], CultureInfo.InvariantCulture) + long.Parse(fields[12], CultureInfo.InvariantCulture);
+            }
+        }
+        catch (Exception e) when (e is IOException or UnauthorizedAccessException or FormatException or IndexOutOfRangeException)
+        {
+            // A thread that ended while being read, or a /proc unlike Linux's: the JIT's own count still tells.
+        }
+        return ticks;
     }
 }

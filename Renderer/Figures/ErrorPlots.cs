@@ -118,7 +118,7 @@ internal static class ErrorPlots
             {
                 double value = digit * Math.Pow(10, decade), position = Math.Log10(value);
                 if (position < min || position > max) continue;
-                if (digit == 1 || (!wide && digit is 2 or 5)) ticks.AddMajor(position, value.ToString("G3", CultureInfo.InvariantCulture));
+                if (digit == 1 || (!wide && digit is 2 or 5)) ticks.AddMajor(position, value.ToString(value >= 1 ? "0" : "0.#########", CultureInfo.InvariantCulture));
                 else ticks.AddMinor(position);
             }
         return ticks;
