@@ -94,18 +94,23 @@ internal static class FiguresCommand
         IProgressDisplay display = ProgressDisplay.For(context);
         var settings = new RenderSettings { Seed = job.Seed, MaxThreads = request.Threads ?? -1 };
 
+        MitsubaTimings? mitsuba = MitsubaFor(job, size, kernels);
         var references = new Dictionary<string, FigureReference?>();
         var made = new Dictionary<LightEstimate, FigureReference?>();
         foreach (string kernel in kernels)
         {
             LightEstimate estimate = ReferenceImages.EstimateOf(kernel);
             if (estimate == LightEstimate.Unknown) references[kernel] = null;
-            else if (FigureReferences.Mitsuba(job.Scene, kernel, size) is { } mitsuba) references[kernel] = mitsuba;
+            else if (FigureReferences.Mitsuba(job.Scene, kernel, size) is { } converged) references[kernel] = converged;
             else
             {
                 if (!made.TryGetValue(estimate, out FigureReference? reference))
                     made[estimate] = reference = FigureReferences.Made(job, files.Folder, estimate, request.Budgets, request.Threads, display, context.Out, signals.Token);
-                if (reference is null) return signals.ExitCode(interrupted: true);
+                if (reference is null)
+                {
+                    context.Error.WriteLine("interrupted while the reference was made: nothing written");
+                    return signals.ExitCode(interrupted: true);
+                }
                 references[kernel] = reference;
             }
         }
@@ -121,15 +126,32 @@ internal static class FiguresCommand
         }
         bool interrupted = signals.Token.IsCancellationRequested;
         if (interrupted) context.Error.WriteLine($"interrupted: writing the figures of what was rendered ({series.Count} of {kernels.Length} kernels)");
-        Write(context, job, size, request, files, series);
+        Write(context, job, size, request, files, series, mitsuba);
         return signals.ExitCode(interrupted);
     }
 
-    private static void Write(CliContext context, RenderJob job, ImageSize size, FiguresRequest request, FigureFiles files, List<KernelSeries> series)
+    /// <summary>
+    /// Mitsuba's own error against time, read before anything is rendered, where <c>pathtracer.nee</c> is rendered and
+    /// measured against Mitsuba's reference that has such a file beside it (exit 3 for one that cannot be read).
+    /// </summary>
+    private static MitsubaTimings? MitsubaFor(RenderJob job, ImageSize size, string[] kernels)
+    {
+        if (!kernels.Contains("pathtracer.nee") || FigureReferences.Mitsuba(job.Scene, "pathtracer.nee", size) is null
+            || ReferenceImages.FileFor(job.Scene, "pathtracer.nee") is not string referenceFile) return null;
+        try
+        {
+            return MitsubaTimingsFile.Beside(referenceFile);
+        }
+        catch (Exception e) when (e is InvalidDataException or IOException or UnauthorizedAccessException)
+        {
+            throw new CliException(ExitCodes.Scene, e.Message, e);
+        }
+    }
+
+    private static void Write(CliContext context, RenderJob job, ImageSize size, FiguresRequest request, FigureFiles files, List<KernelSeries> series,
+        MitsubaTimings? mitsuba)
     {
         string label = SceneSetup.SceneLabel(job.SceneArgument);
-        MitsubaTimings? mitsuba = series.Any(s => s.Kernel == "pathtracer.nee") && FigureReferences.Mitsuba(job.Scene, "pathtracer.nee", size) is not null
-            && ReferenceImages.FileFor(job.Scene, "pathtracer.nee") is string referenceFile ? MitsubaTimingsFile.Beside(referenceFile) : null;
         IReadOnlyList<string> captions = FigureReport.References(series);
         double? ratio = FigureReport.VarianceRatio(series);
         string budgets = string.Join(", ", request.Budgets.Select(Strip.Label));

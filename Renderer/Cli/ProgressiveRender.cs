@@ -40,7 +40,7 @@ internal static class ProgressiveRender
                 rays += FrameRenderer.RenderFrame(kernel, kernel.Scene.Camera, accumulator, settings);
                 frames++;
                 double fraction = Fraction(plan, accumulator.SamplesPerPixel, clock.Elapsed);
-                report(fraction, $"{accumulator.SamplesPerPixel} spp, {MegaRaysPerSecond(rays, clock.Elapsed):F1} Mrays/s");
+                report(fraction, Status(accumulator.SamplesPerPixel, rays, clock.Elapsed));
                 if (fraction >= 1) break;
                 if (cancel.IsCancellationRequested)
                 {
@@ -60,6 +60,10 @@ internal static class ProgressiveRender
         double byTime = plan.Time is TimeSpan time ? elapsed / time : 0;
         return Math.Max(bySamples, byTime);
     }
+
+    /// <summary>The progress line's status: samples per pixel and speed so far.</summary>
+    public static string Status(int samplesPerPixel, long rays, TimeSpan elapsed) =>
+        $"{samplesPerPixel} spp, {MegaRaysPerSecond(rays, elapsed):F1} Mrays/s";
 
     /// <summary>Millions of rays per second, 0 before any time has passed.</summary>
     public static double MegaRaysPerSecond(long rays, TimeSpan elapsed) =>

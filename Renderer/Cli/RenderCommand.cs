@@ -81,7 +81,8 @@ internal static class RenderCommand
 
         // A render against the clock starts it warm (Warmup.cs), so its first tenth of a second shows the algorithm, not the JIT.
         TimeSpan? warmup = request.Time is null ? null
-            : Warmup.Run(kernelName, scene, size, new RenderSettings { Seed = job.Seed, MaxThreads = request.Threads ?? -1 });
+            : Warmup.Run(kernelName, scene, size, new RenderSettings { Seed = job.Seed, MaxThreads = request.Threads ?? -1 },
+                accumulator => ProgressiveRender.Status(accumulator.SamplesPerPixel, accumulator.Width, TimeSpan.FromSeconds(1)));
         RenderOutcome outcome = ProgressiveRender.Run(kernel, size, plan, ProgressDisplay.For(context), $"{scene.Name} {kernelName} {size}", signals.Token);
         Accumulator accumulator = outcome.Accumulator;
         if (outcome.Interrupted)

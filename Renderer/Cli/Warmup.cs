@@ -25,6 +25,8 @@ internal static class Warmup
     /// <summary>How long the JIT must have compiled nothing before the warm-up ends.</summary>
     public static readonly TimeSpan Quiet = TimeSpan.FromSeconds(0.1);
 
+    private static readonly TimeSpan Look = TimeSpan.FromMilliseconds(20);
+
     /// <summary>The longest warm-up: a machine so busy that the JIT is never quiet still gets to render.</summary>
     public static readonly TimeSpan Longest = TimeSpan.FromSeconds(3);
 
@@ -37,20 +39,33 @@ internal static class Warmup
         AppContext.GetData("System.Runtime.TieredCompilation.CallCountingDelayMs") is { } value
         && Convert.ToString(value, CultureInfo.InvariantCulture) == "0";
 
-    /// <summary>Warms up the kernel <paramref name="kernelName"/> on <paramref name="scene"/> for images of <paramref name="size"/>; returns the time it took.</summary>
-    public static TimeSpan Run(string kernelName, Scene scene, ImageSize size, RenderSettings settings)
+    /// <summary>
+    /// Warms up the kernel <paramref name="kernelName"/> on <paramref name="scene"/> for images of <paramref name="size"/>; returns
+    /// the time it took. <paramref name="eachFrame"/>, given the warm-up's accumulator after each frame, runs what the timed loop
+    /// does between frames (its measurements, its progress line), so that code is compiled before the clock too: in the
+    /// first kernel's figures it was 160 methods and 0.1 s of compiling.
+    /// </summary>
+    public static TimeSpan Run(string kernelName, Scene scene, ImageSize size, RenderSettings settings, Action<Accumulator>? eachFrame = null)
     {
         var clock = Stopwatch.StartNew();
         IKernel kernel = SceneSetup.CreateKernel(kernelName, scene);
         var accumulator = new Accumulator(Math.Max(1, size.Width / 4), Math.Max(1, size.Height / 4));
         RenderSettings frame = settings with { SamplesPerFrame = 1, FirstColumn = 0, EndColumn = int.MaxValue };
-        (TimeSpan Jit, long Worker) compiled = (JitInfo.GetCompilationTime(), CompilingThreadTicks());
-        TimeSpan lastCompile = TimeSpan.Zero;
+        TimeSpan compiled = JitInfo.GetCompilationTime(), lastCompile = TimeSpan.Zero, lastLook = TimeSpan.Zero;
+        long worker = CompilingThreadTicks();
         for (int frames = 1; ; frames++)
         {
             FrameRenderer.RenderFrame(kernel, scene.Camera, accumulator, frame);
-            (TimeSpan Jit, long Worker) now = (JitInfo.GetCompilationTime(), CompilingThreadTicks());
+            eachFrame?.Invoke(accumulator);
+            TimeSpan now = JitInfo.GetCompilationTime();
             if (now != compiled) (compiled, lastCompile) = (now, clock.Elapsed);
+            // The compiling thread's time is read at most every 20 ms: reading /proc is work of its own, for the JIT too.
+            if (clock.Elapsed - lastLook >= Look)
+            {
+                lastLook = clock.Elapsed;
+                long ticks = CompilingThreadTicks();
+                if (ticks != worker) (worker, lastCompile) = (ticks, clock.Elapsed);
+            }
             if (frames < MinFrames) continue;
             if (!TiersUpAtOnce || clock.Elapsed - lastCompile >= Quiet || clock.Elapsed >= Longest) break;
         }

@@ -51,8 +51,19 @@ internal static class FigureReferences
         string? cached = Cached(folder, stem, last);
         if (cached is not null)
         {
-            log.WriteLine($"reference for {Describe(estimate)}: {Path.GetFileName(cached)} (made by an earlier run)");
-            return new FigureReference(Pfm.Read(cached), Description(kernel, cached));
+            try
+            {
+                Image read = Pfm.Read(cached);
+                if (read.Width == job.Width && read.Height == job.Height)
+                {
+                    log.WriteLine($"reference for {Describe(estimate)}: {Path.GetFileName(cached)} (made by an earlier run)");
+                    return new FigureReference(read, Description(kernel, cached));
+                }
+            }
+            catch (InvalidDataException e)
+            {
+                log.WriteLine($"reference {Path.GetFileName(cached)} not read ({e.Message}): making it again");
+            }
         }
         RenderPlan plan = last.Time is TimeSpan time
             ? new RenderPlan(null, TimeFactor * time, 1, SeedFor(job.Seed), threads)

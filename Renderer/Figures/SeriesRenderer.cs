@@ -22,7 +22,7 @@ internal static class SeriesRenderer
     public static KernelSeries Run(string kernelName, Scene scene, ImageSize size, IReadOnlyList<Budget> budgets, RenderSettings settings,
         FigureReference? reference, float exposure, Action<double, string> report, CancellationToken cancel)
     {
-        TimeSpan warmup = Warmup.Run(kernelName, scene, size, settings);
+        TimeSpan warmup = Warmup.Run(kernelName, scene, size, settings, Rehearse(exposure, report));
         IKernel kernel = SceneSetup.CreateKernel(kernelName, scene);
         var accumulator = new Accumulator(size.Width, size.Height);
         var points = new List<FigurePoint>();
@@ -61,6 +61,28 @@ internal static class SeriesRenderer
             report(Fraction(budgets[^1], spp, clock.Elapsed), Status(spp, clock.Elapsed, error));
         }
         return new KernelSeries(kernelName, points, tiles, ErrorMeasures.VariancePerSample(accumulator), warmup, reference);
+    }
+
+    /// <summary>What the loop does between frames, on the warm-up's small accumulator (against a grey reference of its size), so it is compiled before the clock.</summary>
+    private static Action<Accumulator> Rehearse(float exposure, Action<double, string> report)
+    {
+        Image? grey = null;
+        return accumulator =>
+        {
+            grey ??= Grey(accumulator.Width, accumulator.Height);
+            double? error = ErrorMeasures.RelativeRmse(accumulator, grey);
+            ErrorMeasures.BlockRelativeRmse(accumulator, grey);
+            accumulator.MeanRadiance();
+            ToneMapper.ToRgba8(accumulator.ToImage(), exposure);
+            report(0, Status(accumulator.SamplesPerPixel, TimeSpan.Zero, error).Length > 0 ? "warming up" : "");
+        };
+    }
+
+    private static Image Grey(int width, int height)
+    {
+        var image = new Image(width, height);
+        Array.Fill(image.Pixels, 0.5f);
+        return image;
     }
 
     private static bool Reached(Budget budget, int spp, TimeSpan elapsed) =>
