@@ -57,7 +57,7 @@ internal static class FigureReferences
                 if (read.Width == job.Width && read.Height == job.Height)
                 {
                     log.WriteLine($"reference for {Describe(estimate)}: {Path.GetFileName(cached)} (made by an earlier run)");
-                    return new FigureReference(read, Description(kernel, cached));
+                    return new FigureReference(read, Description(kernel, cached, job.Seed));
                 }
             }
             catch (InvalidDataException e)
@@ -80,13 +80,14 @@ internal static class FigureReferences
         Image image = outcome.Accumulator.ToImage();
         Pfm.Write(path, image);
         log.WriteLine($"reference for {Describe(estimate)}: {name} ({outcome.Elapsed.TotalSeconds:0.0} s, made now and kept for the next run)");
-        return new FigureReference(image, Description(kernel, path));
+        return new FigureReference(image, Description(kernel, path, job.Seed));
     }
 
     private static string Describe(LightEstimate estimate) => estimate == LightEstimate.DirectLight ? "direct light" : "all light";
 
-    private static string Description(string kernel, string file) =>
-        $"{SppOf(file)} spp of {kernel} ({Path.GetFileName(file)})";
+    /// <summary>For the captions and the CSV: short enough for a caption line; the file's name is in the command's output.</summary>
+    private static string Description(string kernel, string file, uint seed) => string.Create(CultureInfo.InvariantCulture,
+        $"{SppOf(file):N0} spp of {kernel}, seed {SeedFor(seed)}, made by figures");
 
     /// <summary>
     /// The name a made reference starts with: scene, a hash of a scene file's bytes (an edited file gets a new reference),
