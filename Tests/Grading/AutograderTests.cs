@@ -39,7 +39,7 @@ public sealed class AutograderRuns : IDisposable
     {
         correct = new(() => Grade(Correct()));
         broken = new(() => Grade(With(Correct(), "StudentPathTracer.cs", "return PI * 2.0f * BRDF * Ei;", "return PI * 2.0f * BRDF * Ei2;")));
-        mixed = new(() => Grade(Mixed(), "--time-floor", "2", "--time-factor", "5"));
+        mixed = new(() => Grade(Mixed(), "--time-floor", "6", "--time-factor", "5"));
     }
 
     public AutograderRun CorrectFiles => correct.Value;
@@ -202,11 +202,12 @@ public sealed class AutograderTests(AutograderRuns runs) : IClassFixture<Autogra
         AutograderRun run = runs.MixedSubmission;
         JsonElement[] looping = run.Of(3), crashing = run.Of(5);
         Assert.Contains("endless loop", AutograderRun.Text(looping[0], "output"));
-        Assert.Contains("the code under test was still running when this check's time was up, after 2 s", AutograderRun.Text(looping[0], "output"));
+        Assert.Contains("the code under test was still running when this check's time was up, after 6 s", AutograderRun.Text(looping[0], "output"));
         Assert.All(looping.Skip(1), t => Assert.StartsWith("skipped: an earlier check timed out", AutograderRun.Text(t, "output")));
         Assert.Contains("Stack overflow", AutograderRun.Text(crashing[0], "output"));
         Assert.All(crashing.Skip(1), t => Assert.StartsWith("skipped: the grading process ended during an earlier check", AutograderRun.Text(t, "output")));
-        // Building, grading four exercises and one loop of 2 s: well within a minute.
+        // Building, grading four exercises and one loop of 6 s: well within a minute. (A floor of 2 s was too short on a loaded
+        // machine for the stack overflow, whose runtime walks a million frames before the process ends, to end first.)
         Assert.True(run.Elapsed < TimeSpan.FromSeconds(60), run.ToString());
     }
 }
