@@ -35,6 +35,8 @@ public sealed partial class FirstTenthTests
         using var folder = new TemporaryFolder();
         using var program = new RendererProcess(["render", "--scene", "furnace", "--size", "16x16", "--time", "50ms", "--out", folder.File("r.png")]);
         Assert.Equal(0, program.WaitForExit(TimeSpan.FromSeconds(60)));
+        // Its stdout is read to the end asynchronously, which may finish a moment after the process.
+        Assert.True(SpinWait.SpinUntil(() => program.Output.Length > 0, TimeSpan.FromSeconds(10)), program.ToString());
         Assert.Matches(@"\(after a \d+\.\d\d s warm-up\)", program.Output);
     }
 
