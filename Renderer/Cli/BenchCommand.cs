@@ -141,19 +141,28 @@ internal static class BenchCommand
         return new BenchResult(name, frames, samples, rays, elapsed, threadsUsed, cpu);
     }
 
+    /// <summary>
+    /// The console the bench tables are written to: Spectre's own on a terminal; plain text without colours or escape codes,
+    /// 160 columns wide, where the output is a file or a pipe (a Markdown table that a script or a README can take).
+    /// </summary>
+    internal static IAnsiConsole TableConsole(CliContext context)
+    {
+        if (context.Interactive) return AnsiConsole.Create(new AnsiConsoleSettings { Out = new AnsiConsoleOutput(context.Out) });
+        IAnsiConsole console = AnsiConsole.Create(new AnsiConsoleSettings
+        {
+            Out = new AnsiConsoleOutput(context.Out),
+            Ansi = AnsiSupport.No,
+            ColorSystem = ColorSystemSupport.NoColors,
+            Interactive = InteractionSupport.No,
+        });
+        console.Profile.Width = 160;
+        return console;
+    }
+
     private static void WriteTable(CliContext context, string scene, ImageSize size, int threads, int samplesPerFrame,
         TimeSpan warmup, TimeSpan measured, IReadOnlyList<BenchResult> results)
     {
-        IAnsiConsole console = context.Interactive
-            ? AnsiConsole.Create(new AnsiConsoleSettings { Out = new AnsiConsoleOutput(context.Out) })
-            : AnsiConsole.Create(new AnsiConsoleSettings
-            {
-                Out = new AnsiConsoleOutput(context.Out),
-                Ansi = AnsiSupport.No,
-                ColorSystem = ColorSystemSupport.NoColors,
-                Interactive = InteractionSupport.No,
-            });
-        if (!context.Interactive) console.Profile.Width = 160;
+        IAnsiConsole console = TableConsole(context);
         var table = new Table()
             .Border(context.Interactive ? TableBorder.Rounded : TableBorder.Markdown)
             .Title(Markup.Escape(string.Create(CultureInfo.InvariantCulture,

@@ -257,16 +257,7 @@ internal static class EfficiencyBench
     private static void WriteTable(CliContext context, string scene, ImageSize size, int threads, TimeSpan warmup, TimeSpan measured,
         string reference, IReadOnlyList<EfficiencyResult> results)
     {
-        IAnsiConsole console = AnsiConsole.Create(context.Interactive
-            ? new AnsiConsoleSettings { Out = new AnsiConsoleOutput(context.Out) }
-            : new AnsiConsoleSettings
-            {
-                Out = new AnsiConsoleOutput(context.Out),
-                Ansi = AnsiSupport.No,
-                ColorSystem = ColorSystemSupport.NoColors,
-                Interactive = InteractionSupport.No,
-            });
-        if (!context.Interactive) console.Profile.Width = 160;
+        IAnsiConsole console = BenchCommand.TableConsole(context);
         var table = new Table()
             .Border(context.Interactive ? TableBorder.Rounded : TableBorder.Markdown)
             .Title(Markup.Escape(string.Create(CultureInfo.InvariantCulture,
