@@ -39,10 +39,7 @@ public class NextEventTests(ITestOutputHelper output)
     [InlineData("sliver")]
     public void Agrees_with_the_path_tracer_where_each_strategy_wins(string lights)
     {
-        double worst = Compare(new NextEventPathTracer(Lit(lights)), out Accumulator image);
-        output.WriteLine($"{lights}: largest block |z| between the iterative path tracer and next event estimation: {worst:F2}, mean {image.MeanRadiance():F3}");
-        Assert.True(worst < 5, $"a block differs by {worst:F1} standard errors");
-        Assert.True(image.MeanRadiance() > 0.03, "the scene is lit");
+        AgreesWithThePathTracer(new NextEventPathTracer(Lit(lights)), lights, "next event estimation");
     }
 
     /// <summary>
@@ -61,8 +58,14 @@ public class NextEventTests(ITestOutputHelper output)
     [InlineData("sliver")]
     public void Without_MIS_it_agrees_with_the_path_tracer_too(string lights)
     {
-        double worst = Compare(new NextEventNoMisPathTracer(Lit(lights)), out Accumulator image);
-        output.WriteLine($"{lights}: largest block |z| between the iterative path tracer and next event estimation without MIS: {worst:F2}, mean {image.MeanRadiance():F3}");
+        AgreesWithThePathTracer(new NextEventNoMisPathTracer(Lit(lights)), lights, "next event estimation without MIS");
+    }
+
+    /// <summary>The comparison both theories make: no 8x8 block more than 5 standard errors from the iterative path tracer's, on a lit scene.</summary>
+    private void AgreesWithThePathTracer(IKernel kernel, string lights, string what)
+    {
+        double worst = Compare(kernel, out Accumulator image);
+        output.WriteLine($"{lights}: largest block |z| between the iterative path tracer and {what}: {worst:F2}, mean {image.MeanRadiance():F3}");
         Assert.True(worst < 5, $"a block differs by {worst:F1} standard errors");
         Assert.True(image.MeanRadiance() > 0.03, "the scene is lit");
     }
