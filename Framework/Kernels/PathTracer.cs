@@ -16,9 +16,6 @@ namespace PathTracing.Kernels;
 [Kernel("pathtracer", "Path tracer (slides 31, 37, 38): diffuse, mirrors, glass; recursive", Order = 3)]
 public class PathTracer(Scene scene) : Kernel(scene)
 {
-    /// <summary>The longest path followed: see <see cref="Scene.BounceLimit"/>.</summary>
-    public const int MaxDepth = Scene.BounceLimit;
-
     /// <remarks>A scene's <see cref="Scene.MaxDepth"/> of 0 allows no path at all, and the image is black, as in Mitsuba.</remarks>
     public override Vector3 Sample(Ray ray, ref Rng rng) => Scene.MaxDepth == 0 ? BLACK : Sample(ref ray, ref rng, 0);
 
