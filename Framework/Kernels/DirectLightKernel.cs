@@ -9,7 +9,9 @@ namespace PathTracing.Kernels;
 /// exactly one bounce (Mitsuba's <c>direct</c> integrator computes the same). A primary ray that sees a
 /// light returns its emittance; one that sees a mirror or glass follows that one specular bounce and
 /// returns what it sees directly; one that sees a diffuse surface calls <see cref="DirectLight"/>, the
-/// part each slide writes out.
+/// part each slide writes out. So does a rough metal (slide 11's glossy reflection): direct light is an integral of the
+/// BRDF over the light that arrives, whatever the BRDF, so Method 1 and Method 2 take the material's
+/// (<see cref="Material.BRDF"/>) where the slides write albedo / pi, as Mitsuba's <c>direct</c> evaluates its BSDF.
 /// </summary>
 public abstract class DirectLightKernel(Scene scene) : Kernel(scene)
 {
@@ -24,7 +26,7 @@ public abstract class DirectLightKernel(Scene scene) : Kernel(scene)
         return material.isLight ? Scene.Emittance(ray) + reflected : reflected;
     }
 
-    /// <summary>The light the surface a ray hit reflects along it: through a mirror or glass, or diffusely (<see cref="DirectLight"/>).</summary>
+    /// <summary>The light the surface a ray hit reflects along it: through a mirror or glass, or diffusely or glossily (<see cref="DirectLight"/>).</summary>
     private Vector3 ReflectedLight(in Ray ray, Material material, ref Rng rng)
     {
         switch (material.ChooseLobe(rng.RandomFloat()))
@@ -45,7 +47,7 @@ public abstract class DirectLightKernel(Scene scene) : Kernel(scene)
     }
 
     /// <summary>
-    /// An estimate of the light reflected towards the eye at the diffuse hit of <paramref name="ray"/>
+    /// An estimate of the light reflected towards the eye at the diffuse (or glossy) hit of <paramref name="ray"/>
     /// (<c>ray.t</c>, <c>ray.N</c> set; <c>I = ray.I</c>) coming straight from the lights.
     /// </summary>
     protected abstract Vector3 DirectLight(in Ray ray, Material material, ref Rng rng);

@@ -19,7 +19,7 @@ public class Method1(Scene scene) : DirectLightKernel(scene)
         Scene.Intersect(ref rayToHemisphere);
         // The slide's "objIdx == LIGHT" test: the light's colour if a light's front (or the sky) was found, else black.
         Vector3 lightColor = Scene.Emittance(rayToHemisphere);
-        Vector3 BRDF = material.diffuse * INVPI;
+        Vector3 BRDF = material.BRDF(ray, R); // slide 21's material.diffuse * INVPI on a diffuse surface
         float cos_i = Vector3.Dot(R, ray.N);
         return 2.0f * PI * BRDF * lightColor * cos_i;
     }

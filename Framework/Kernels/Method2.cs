@@ -37,7 +37,7 @@ public class Method2(Scene scene) : DirectLightKernel(scene)
         // construct vector to random point on light; if it is in front, trace shadow ray
         if (!VisibleLight(Scene, ray, ref rng, out LightSample light)) return BLACK;
         // light is visible (V(p,p')=1); calculate transport
-        Vector3 BRDF = material.diffuse * INVPI;
+        Vector3 BRDF = material.BRDF(ray, light.L); // slide 22's material.diffuse * INVPI on a diffuse surface
         float solidAngle = (light.cos_o * light.LIGHTAREA) / (light.dist * light.dist);
         return BRDF * Scene.lightCount * light.lightColor * solidAngle * light.cos_i;
     }
@@ -63,7 +63,7 @@ public class Method2(Scene scene) : DirectLightKernel(scene)
         L /= dist;
         float cos_o = light.Cosine(-L); // the slide's Dot(-L, lightNormal), and right on a smooth mesh too (see LightPoint.Cosine)
         float cos_i = Vector3.Dot(L, ray.N);
-        sample = new LightSample(light.lightColor, light.LIGHTAREA, dist, cos_o, cos_i);
+        sample = new LightSample(light.lightColor, light.LIGHTAREA, dist, cos_o, cos_i, L);
         // the slide's (cos_o <= 0) || (cos_i <= 0), written so that a NaN (a light point at I) is refused too
         if (!(cos_o > 0) || !(cos_i > 0)) return false;
         // light is not behind surface point, trace shadow ray (IsOccluded: Intersect that stops at the first hit)
@@ -79,6 +79,8 @@ public class Method2(Scene scene) : DirectLightKernel(scene)
         Vector3 I = ray.I;
         Ray toSky = new Ray(I + R * EpsilonAt(I), R);
         if (Scene.IsOccluded(toSky)) return BLACK;
-        return 2.0f * PI * material.diffuse * INVPI * Scene.Environment * Vector3.Dot(R, ray.N);
+        // on a diffuse surface the factors in the order they had before rough metals came (each picture keeps its bytes)
+        Vector3 reflected = material.IsGlossy ? 2.0f * PI * material.BRDF(ray, R) : 2.0f * PI * material.diffuse * INVPI;
+        return reflected * Scene.Environment * Vector3.Dot(R, ray.N);
     }
 }

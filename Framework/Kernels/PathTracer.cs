@@ -13,7 +13,7 @@ namespace PathTracing.Kernels;
 /// <see cref="Scene.MaxDepth"/> (a Mitsuba file's <c>max_depth</c>); then the image leaves out the longer paths, as
 /// Mitsuba's does. The rules shared with Mitsuba are in docs/KERNELS.md.
 /// </remarks>
-[Kernel("pathtracer", "Path tracer (slides 31, 37, 38): diffuse, mirrors, glass; recursive", Order = 3)]
+[Kernel("pathtracer", "Path tracer (slides 31, 37, 38): diffuse, mirrors, glass, rough metal; recursive", Order = 3)]
 public class PathTracer(Scene scene) : Kernel(scene)
 {
     /// <remarks>A scene's <see cref="Scene.MaxDepth"/> of 0 allows no path at all, and the image is black, as in Mitsuba.</remarks>
@@ -44,6 +44,11 @@ public class PathTracer(Scene scene) : Kernel(scene)
             case Lobe.Dielectric: // slide 38: Fresnel picks reflection or refraction
                 Ray through = Scattering.ThroughDielectric(ray, material, ref rng, out float radianceScale);
                 return emitted + material.albedo * (radianceScale / survival) * Sample(ref through, ref rng, depth + 1);
+            case Lobe.Glossy: // slide 11: a rough mirror reflects about a random microfacet normal
+                if (!material.ReflectsFrom(ray)) return emitted;
+                Ray glossy = Scattering.GlossyReflected(ray, material, ref rng, out float weight, out _);
+                if (weight == 0) return emitted;
+                return emitted + material.albedo * (weight / survival) * Sample(ref glossy, ref rng, depth + 1);
         }
         if (!material.ReflectsFrom(ray)) return emitted;
         // continue in random direction

@@ -20,6 +20,12 @@ public sealed class Material
     public float Reflectivity { get; init; }
     /// <summary>Probability that a hit reflects or refracts as a smooth dielectric, in [0, 1 - reflectivity].</summary>
     public float Refractivity { get; init; }
+    /// <summary>
+    /// How rough the mirror is (slide 11's glossy reflection): 0 a perfect mirror, above 0 a rough metal whose GGX microfacets
+    /// spread by this alpha (Mitsuba's <c>roughconductor</c>'s <c>alpha</c>; 0.1 is a polished, 0.5 a brushed metal). Only a
+    /// material that is all mirror (<see cref="Reflectivity"/> 1) may be rough.
+    /// </summary>
+    public float Roughness { get; init; }
     /// <summary>Index of refraction inside the dielectric relative to outside (int_ior / ext_ior).</summary>
     public float Ior { get; init; } = 1.5f;
     /// <summary>When false, the back of the surface reflects nothing (Mitsuba's one-sided BSDFs).</summary>
@@ -42,7 +48,9 @@ public sealed class Material
     /// </summary>
     public bool Reflects => albedo != Vector3.Zero;
     /// <summary>True for a pure mirror (slide 37: <c>material.isMirror</c>).</summary>
-    public bool isMirror => Reflectivity >= 1f;
+    public bool isMirror => Reflectivity >= 1f && Roughness == 0;
+    /// <summary>True for a rough metal, which reflects glossily (<see cref="GlossyReflection"/>).</summary>
+    public bool IsGlossy => Roughness > 0;
     /// <summary>The probability of diffuse reflection: what is left after mirror and dielectric.</summary>
     public float DiffuseProbability => MathF.Max(0f, 1f - Reflectivity - Refractivity);
 
@@ -62,7 +70,7 @@ public sealed class Material
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     public Lobe ChooseLobe(float r)
     {
-        if (r < Reflectivity) return Lobe.Mirror;
+        if (r < Reflectivity) return Roughness > 0 ? Lobe.Glossy : Lobe.Mirror;
         if (r < Reflectivity + Refractivity) return Lobe.Dielectric;
         return Lobe.Diffuse;
     }
@@ -75,6 +83,7 @@ public sealed class Material
         emittance = emittance ?? this.emittance,
         Reflectivity = Reflectivity,
         Refractivity = Refractivity,
+        Roughness = Roughness,
         Ior = Ior,
         TwoSided = twoSided ?? this.TwoSided,
         Name = name ?? Name,
@@ -91,6 +100,19 @@ public sealed class Material
     public static Material PartialMirror(Vector3 albedo, float reflectivity, string name = "partial mirror") =>
         new() { albedo = albedo, Reflectivity = reflectivity, Name = name };
 
+    /// <summary>
+    /// A rough metal (slide 11's glossy reflection) reflecting <paramref name="tint"/> of the light, its microfacets spread by the
+    /// GGX width <paramref name="roughness"/> (Mitsuba's alpha, kept at least <see cref="Ggx.MinAlpha"/> as Mitsuba does); 0 is a mirror.
+    /// </summary>
+    public static Material Glossy(Vector3 tint, float roughness, string name = "glossy") =>
+        new() { albedo = tint, Reflectivity = 1f, Roughness = roughness > 0 ? MathF.Max(roughness, Ggx.MinAlpha) : roughness, Name = name };
+
+    /// <summary>
+    /// The BRDF for light arriving along <paramref name="L"/> that leaves towards the eye along <paramref name="ray"/>: slide 8's
+    /// albedo / pi on a diffuse surface, <see cref="GlossyReflection.Brdf"/> tinted by the albedo on a rough metal.
+    /// </summary>
+    public Vector3 BRDF(in Ray ray, Vector3 L) => Roughness > 0 ? albedo * GlossyReflection.Brdf(ray.N, -ray.D, L, Roughness) : diffuse * RTTools.INVPI;
+
     /// <summary>Glass (or water, diamond) of the given index of refraction (slide 38): clear, or with <paramref name="tint"/> weighting what it reflects and refracts alike.</summary>
     public static Material Glass(float ior = 1.5f, string name = "glass", Vector3? tint = null) =>
         new() { albedo = tint ?? Vector3.One, Refractivity = 1f, Ior = ior, Name = name };
@@ -104,6 +126,10 @@ public sealed class Material
             throw new ArgumentException($"material '{Name}': emittance {emittance} must be finite and not negative");
         if (!(Reflectivity >= 0 && Refractivity >= 0 && Reflectivity + Refractivity <= 1.0001f))
             throw new ArgumentException($"material '{Name}': reflectivity {Reflectivity} and refractivity {Refractivity} must be probabilities adding up to at most 1");
+        if (!(Roughness >= 0) || !float.IsFinite(Roughness))
+            throw new ArgumentException($"material '{Name}': roughness {Roughness} must be finite and not negative");
+        if (Roughness > 0 && Reflectivity < 1)
+            throw new ArgumentException($"material '{Name}': a rough (glossy) material must be all mirror (reflectivity 1, not {Reflectivity}); mixes with diffuse or glass are not supported");
         if (!(Ior > 0) || !float.IsFinite(Ior))
             throw new ArgumentException($"material '{Name}': index of refraction {Ior} must be positive");
         if (Back is not null)
@@ -126,4 +152,6 @@ public enum Lobe
     Diffuse,
     Mirror,
     Dielectric,
+    /// <summary>Glossy reflection off a rough metal (slide 11), <see cref="GlossyReflection"/>.</summary>
+    Glossy,
 }

@@ -13,6 +13,17 @@ public static class Scattering
         return new Ray(I + R * EpsilonAt(I), R);
     }
 
+    /// <summary>
+    /// The ray that leaves a rough metal (slide 11: a glossy reflection samples directions around the mirror direction): the mirror
+    /// ray about a random microfacet normal (<see cref="GlossyReflection.Sample"/>). <paramref name="weight"/> is what the path carries
+    /// on besides the tint, 0 when the ray points into the surface; <paramref name="pdf"/> the density of its direction.
+    /// </summary>
+    public static Ray GlossyReflected(in Ray hit, Material material, ref Rng rng, out float weight, out float pdf)
+    {
+        Vector3 I = hit.I, R = GlossyReflection.Sample(hit.N, -hit.D, material.Roughness, ref rng, out weight, out pdf);
+        return new Ray(I + R * EpsilonAt(I), R);
+    }
+
 #if !HANDOUT
     /// <summary>
     /// The ray that leaves a smooth dielectric (slide 38): it reflects with the probability the Fresnel

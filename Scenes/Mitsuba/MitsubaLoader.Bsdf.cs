@@ -40,6 +40,10 @@ public static partial class MitsubaLoader
                             throw context.Error(plugin.At(part), $"a conductor's {part} is not supported (a Fresnel conductor); material \"none\" with specular_reflectance gives a tinted mirror");
                     material = new Material { albedo = plugin.Color("specular_reflectance", Vector3.One), Reflectivity = 1, TwoSided = false, Name = name };
                     break;
+                case "roughconductor":
+                    plugin.CheckChildren();
+                    material = RoughConductor(plugin, element, name);
+                    break;
                 case "dielectric":
                     plugin.CheckChildren();
                     // Mitsuba's defaults: BK7 glass inside, air outside.
@@ -74,13 +78,47 @@ public static partial class MitsubaLoader
                     }
                     break;
                 default:
-                    throw UnsupportedType(context, plugin, "diffuse", "conductor", "dielectric", "twosided");
+                    throw UnsupportedType(context, plugin, "diffuse", "conductor", "roughconductor", "dielectric", "twosided");
             }
             plugin.WarnUnused();
             Validate(material, element);
             building.Remove(element);
             materials[element] = material;
             return material;
+        }
+
+        /// <summary>
+        /// Mitsuba's <c>roughconductor</c> as a glossy material: the GGX distribution (which the file must name: Mitsuba's default is
+        /// Beckmann's, drawn differently), an isotropic alpha (0.1 unless told), material "none" with a specular_reflectance tint.
+        /// Mitsuba's <c>sample_visible</c> changes only how directions are drawn, not the image: both are read, and visible normals drawn.
+        /// </summary>
+        private Material RoughConductor(MitsubaPlugin plugin, XElement element, string name)
+        {
+            string distribution = plugin.String("distribution") ?? "beckmann";
+            if (distribution != "ggx")
+                throw context.Error(plugin.Has("distribution") ? plugin.At("distribution") : element,
+                    $"roughconductor distribution \"{MitsubaContext.Shorten(distribution)}\"{(plugin.Has("distribution") ? "" : " (Mitsuba's default)")} is not supported; only \"ggx\": add <string name=\"distribution\" value=\"ggx\"/>");
+            string preset = plugin.String("material") ?? "none";
+            if (preset != "none")
+                throw context.Error(element, $"roughconductor material \"{MitsubaContext.Shorten(preset)}\" is not supported; only \"none\" (a rough metal tinted by specular_reflectance)");
+            foreach (string part in (string[])["eta", "k"])
+                if (plugin.Has(part))
+                    throw context.Error(plugin.At(part), $"a roughconductor's {part} is not supported (a Fresnel conductor); material \"none\" with specular_reflectance gives a tinted rough metal");
+            float alpha = plugin.Float("alpha", 0.1f);
+            if (plugin.Has("alpha_u") || plugin.Has("alpha_v"))
+            {
+                if (plugin.Has("alpha")) throw context.Error(plugin.At("alpha"), "give a roughconductor alpha, or alpha_u and alpha_v, not both");
+                float u = plugin.Float("alpha_u", 0.1f), v = plugin.Float("alpha_v", 0.1f);
+                if (u != v)
+                    throw context.Error(plugin.At(plugin.Has("alpha_v") ? "alpha_v" : "alpha_u"), $"an anisotropic roughconductor (alpha_u {u}, alpha_v {v}) is not supported; give one alpha");
+                alpha = u;
+            }
+            if (!(alpha > 0) || !float.IsFinite(alpha))
+                throw context.Error(plugin.Has("alpha") ? plugin.At("alpha") : element, $"roughconductor alpha {alpha} must be a positive number");
+            plugin.Boolean("sample_visible", true);
+            // one-sided, as Mitsuba's roughconductor: black from behind unless wrapped in a twosided
+            Material glossy = PathTracing.Material.Glossy(plugin.Color("specular_reflectance", Vector3.One), alpha, name);
+            return glossy.With(twoSided: false);
         }
 
         /// <summary>An index of refraction: a number, or one of the names Mitsuba knows for common media.</summary>

@@ -51,6 +51,61 @@ public sealed partial class MitsubaLoaderTests
     }
 
     [Fact]
+    public void Roughconductor_with_ggx_becomes_a_one_sided_glossy_metal_and_what_is_not_drawn_so_is_refused()
+    {
+        Scene scene = Load("""
+            <shape type="sphere"><bsdf type="roughconductor"><string name="distribution" value="ggx"/><float name="alpha" value="0.25"/>
+              <string name="material" value="none"/><rgb name="specular_reflectance" value="0.9, 0.6, 0.3"/></bsdf></shape>
+            <shape type="sphere"><bsdf type="roughconductor"><string name="distribution" value="ggx"/></bsdf></shape>
+            <shape type="sphere"><bsdf type="roughconductor"><string name="distribution" value="ggx"/>
+              <float name="alpha_u" value="0.3"/><float name="alpha_v" value="0.3"/><boolean name="sample_visible" value="false"/></bsdf></shape>
+            <shape type="sphere"><bsdf type="twosided"><bsdf type="roughconductor"><string name="distribution" value="ggx"/></bsdf></bsdf></shape>
+            """);
+        Material[] m = scene.Objects.Select(o => o.Material).ToArray();
+        Assert.True(m[0].IsGlossy);
+        Assert.False(m[0].isMirror);
+        Assert.False(m[0].TwoSided);
+        Assert.Equal(0.25f, m[0].Roughness);
+        Assert.Equal(new Vector3(0.9f, 0.6f, 0.3f), m[0].albedo);
+        // Mitsuba's defaults: alpha 0.1, specular_reflectance 1
+        Assert.Equal(0.1f, m[1].Roughness);
+        Assert.Equal(Vector3.One, m[1].albedo);
+        Assert.Equal(0.3f, m[2].Roughness);
+        Assert.True(m[3].TwoSided);
+        Assert.Equal(Lobe.Glossy, m[3].ChooseLobe(0.99f));
+        // Mitsuba's default distribution is Beckmann's, which is not drawn here: the file must say ggx.
+        Fails("""<shape type="sphere"><bsdf type="roughconductor"/></shape>""", 2, "distribution \"beckmann\" (Mitsuba's default) is not supported");
+        Fails("""
+            <shape type="sphere"><bsdf type="roughconductor">
+              <string name="distribution" value="beckmann"/></bsdf></shape>
+            """, 3, "only \"ggx\"");
+        Fails("""
+            <shape type="sphere"><bsdf type="roughconductor"><string name="distribution" value="ggx"/>
+              <float name="alpha_u" value="0.1"/><float name="alpha_v" value="0.3"/></bsdf></shape>
+            """, 3, "anisotropic roughconductor");
+        Fails("""
+            <shape type="sphere"><bsdf type="roughconductor"><string name="distribution" value="ggx"/>
+              <float name="alpha" value="-0.5"/></bsdf></shape>
+            """, 3, "alpha -0.5 must be a positive number");
+        Fails("""
+            <shape type="sphere"><bsdf type="roughconductor"><string name="distribution" value="ggx"/>
+              <rgb name="eta" value="0.2, 0.9, 1.1"/></bsdf></shape>
+            """, 3, "a roughconductor's eta is not supported");
+        Fails("""<shape type="sphere"><bsdf type="roughconductor"><string name="distribution" value="ggx"/><string name="material" value="Cu"/></bsdf></shape>""", 2, "roughconductor material \"Cu\"");
+    }
+
+    [Fact]
+    public void A_glossy_material_must_be_all_mirror_and_its_roughness_finite()
+    {
+        Assert.Throws<ArgumentException>(() => new Material { albedo = Vector3.One, Reflectivity = 0.5f, Roughness = 0.2f }.Validate());
+        Assert.Throws<ArgumentException>(() => Material.Glossy(Vector3.One, float.NaN).Validate());
+        Material.Glossy(Vector3.One, 0.2f).Validate();
+        // alpha 0 is a mirror, and a tiny alpha is kept at Mitsuba's 1e-4
+        Assert.True(Material.Glossy(Vector3.One, 0).isMirror);
+        Assert.Equal(Ggx.MinAlpha, Material.Glossy(Vector3.One, 1e-7f).Roughness);
+    }
+
+    [Fact]
     public void Twosided_makes_the_wrapped_bsdf_reflect_on_both_sides_and_refs_share_one_material()
     {
         Scene scene = Load("""

@@ -41,6 +41,12 @@ public class CosinePathTracer(Scene scene) : Kernel(scene)
                     ray = Scattering.ThroughDielectric(ray, material, ref rng, out float radianceScale);
                     throughput *= radianceScale;
                     continue;
+                case Lobe.Glossy: // slide 11: a rough mirror reflects about a random microfacet normal
+                    if (!material.ReflectsFrom(ray)) return radiance;
+                    ray = Scattering.GlossyReflected(ray, material, ref rng, out float weight, out _);
+                    if (weight == 0) return radiance;
+                    throughput *= weight;
+                    continue;
             }
             if (!material.ReflectsFrom(ray)) return radiance;
             // this step: BRDF (albedo / pi) times cos_i over the density cos_i / pi is the albedo, already in the throughput

@@ -8,7 +8,8 @@ namespace PathTracing.Kernels;
 /// a shadow ray to a random point on a light (Method 2, slide 22) adds the light that comes straight from it, before the
 /// path bounces on; the bounce then no longer counts a light it happens to find, or that light would be counted twice.
 /// Only after the camera, a mirror or glass does a light found by the path count, since light sampling cannot pick those
-/// directions; the environment, which it does not sample, always counts.
+/// directions; the environment, which it does not sample, always counts. A rough metal is treated as a mirror here: a light
+/// sample there would miss a sharp highlight as often as it found it, and only MIS (the next step) can weigh the two.
 /// </summary>
 /// <remarks>
 /// Light sampling is best for small lights and poor for large, close ones, whose direct light it gets by points at
@@ -21,7 +22,7 @@ public class NextEventNoMisPathTracer(Scene scene) : Kernel(scene)
     {
         Vector3 throughput = Vector3.One, radiance = BLACK;
         if (Scene.MaxDepth == 0) return radiance;
-        // True after the camera, a mirror or glass: a light found there counts. After a diffuse bounce it does not, since
+        // True after the camera, a mirror, glass or a rough metal: a light found there counts. After a diffuse bounce it does not, since
         // next event estimation at that vertex has counted it already.
         bool countEmission = true;
         for (int depth = 0; depth < Scene.BounceLimit; depth++)
@@ -57,6 +58,13 @@ public class NextEventNoMisPathTracer(Scene scene) : Kernel(scene)
                 case Lobe.Dielectric:
                     ray = Scattering.ThroughDielectric(ray, material, ref rng, out float radianceScale);
                     throughput *= radianceScale;
+                    countEmission = true;
+                    continue;
+                case Lobe.Glossy: // a rough metal is left to its bounce, as a mirror is: weighing the two ways is the next step's
+                    if (!material.ReflectsFrom(ray)) return radiance;
+                    ray = Scattering.GlossyReflected(ray, material, ref rng, out float weight, out _);
+                    if (weight == 0) return radiance;
+                    throughput *= weight;
                     countEmission = true;
                     continue;
             }

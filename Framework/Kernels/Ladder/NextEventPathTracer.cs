@@ -40,7 +40,7 @@ public class NextEventPathTracer(Scene scene) : Kernel(scene)
             }
             if (!Scene.PathMayContinue(depth)) return radiance;
             Lobe lobe = material.ChooseLobe(rng.RandomFloat());
-            if (lobe == Lobe.Diffuse)
+            if (lobe is Lobe.Diffuse or Lobe.Glossy)
             {
                 if (!material.ReflectsFrom(ray)) return radiance;
                 // next event estimation: the light this vertex gets straight from a light, before the path goes on
@@ -63,6 +63,11 @@ public class NextEventPathTracer(Scene scene) : Kernel(scene)
                     throughput *= radianceScale;
                     bouncePdf = 0;
                     continue;
+                case Lobe.Glossy: // slide 11's rough metal: its bounce is weighed against light sampling as a diffuse one is
+                    ray = Scattering.GlossyReflected(ray, material, ref rng, out float weight, out bouncePdf);
+                    if (weight == 0) return radiance;
+                    throughput *= weight;
+                    continue;
             }
             // BRDF (albedo / pi) times cos_i over the density cos_i / pi is the albedo, already in the throughput
             Vector3 R = CosineWeightedDiffuseReflection(ray.N, ref rng);
@@ -74,12 +79,17 @@ public class NextEventPathTracer(Scene scene) : Kernel(scene)
     }
 
     /// <summary>
-    /// Method 2's estimate at the diffuse hit of <paramref name="ray"/> (see <see cref="NextEventNoMisPathTracer"/>), weighed against
-    /// the bounce that could have found the same point: BRDF * Le * cos_i / p_light * w_light.
+    /// Method 2's estimate at the diffuse or glossy hit of <paramref name="ray"/> (see <see cref="NextEventNoMisPathTracer"/>), weighed
+    /// against the bounce that could have found the same point: BRDF * Le * cos_i / p_light * w_light.
     /// </summary>
     private Vector3 LightSampled(in Ray ray, Material material, ref Rng rng)
     {
         if (!NextEventEstimation.VisibleLight(Scene, ray, ref rng, out LightSample light, out float lightPdf)) return BLACK;
+        if (material.IsGlossy)
+        {
+            float glossyPdf = GlossyReflection.Pdf(ray.N, -ray.D, light.L, material.Roughness);
+            return material.BRDF(ray, light.L) * light.lightColor * (light.cos_i / lightPdf * Weight(lightPdf, glossyPdf));
+        }
         float bsdfPdf = CosineWeightedPdf(light.cos_i);
         return material.diffuse * INVPI * light.lightColor * (light.cos_i / lightPdf * Weight(lightPdf, bsdfPdf));
     }
