@@ -26,7 +26,9 @@ public class NextEventTests(ITestOutputHelper output)
     /// there); <c>smooth</c> a light of two triangles whose corner normals lean 45 degrees (which side emits is the
     /// interpolated normal's, for light sampling as for a ray that meets it); <c>sliver</c> a light that is one triangle of
     /// edges 1.5e-10 beside a square light, under a sky (light sampling picks the sliver half the time, at a density near 1e20
-    /// per steradian: the weights must not overflow, or the whole sample is lost).
+    /// per steradian: the weights must not overflow, or the whole sample is lost); <c>glossy</c> rough metals (slide 11) that show
+    /// a large light close by and a small bright one: a polished ball (alpha 0.05, where the bounce wins), a rough panel (0.5,
+    /// where light sampling wins) and a one-sided metal seen from behind (black), under a sky.
     /// </summary>
     [Theory]
     [InlineData("mixed")]
@@ -37,6 +39,7 @@ public class NextEventTests(ITestOutputHelper output)
     [InlineData("back")]
     [InlineData("smooth")]
     [InlineData("sliver")]
+    [InlineData("glossy")]
     public void Agrees_with_the_path_tracer_where_each_strategy_wins(string lights)
     {
         AgreesWithThePathTracer(new NextEventPathTracer(Lit(lights)), lights, "next event estimation");
@@ -56,6 +59,7 @@ public class NextEventTests(ITestOutputHelper output)
     [InlineData("back")]
     [InlineData("smooth")]
     [InlineData("sliver")]
+    [InlineData("glossy")]
     public void Without_MIS_it_agrees_with_the_path_tracer_too(string lights)
     {
         AgreesWithThePathTracer(new NextEventNoMisPathTracer(Lit(lights)), lights, "next event estimation without MIS");
@@ -197,6 +201,16 @@ public class NextEventTests(ITestOutputHelper output)
                 Vector3[] beside = [new(0.2f, 1, -0.4f), new(1, 1, -0.4f), new(1, 1, 0.4f), new(0.2f, 1, 0.4f)];
                 scene.Add(new Mesh(beside, [0, 1, 2, 0, 2, 3]), Material.Light(new Vector3(4)));
                 scene.Add(new Mesh([new(0, 1, 0), new(1.5e-10f, 1, 0), new(0, 1, 1.5e-10f)], [0, 1, 2]), Material.Light(new Vector3(4)));
+                break;
+            case "glossy":
+                scene.Environment = new Vector3(0.1f, 0.15f, 0.2f);
+                scene.Add(new Rectangle(new Vector3(-1.6f, 0.6f, -0.2f), new Vector3(1.4f, 0, 0), new Vector3(0, 0, 1.4f)), Material.Light(new Vector3(1, 1, 1.5f)));
+                scene.Add(new Sphere(new Vector3(0.9f, 0.9f, 0.4f), 0.08f), Material.Light(new Vector3(40, 30, 20)));
+                scene.Add(new Sphere(new Vector3(0.5f, 0.35f, -0.6f), 0.3f), Material.Glossy(new Vector3(0.9f, 0.7f, 0.4f), 0.05f));
+                // leaning towards the camera, so it shows the lights; and a one-sided metal facing away from it
+                scene.Add(new Rectangle(new Vector3(-1, 0.1f, 1), new Vector3(0, 0.6f, -0.6f), new Vector3(1.2f, 0, 0)), Material.Glossy(new Vector3(0.6f, 0.7f, 0.9f), 0.5f));
+                scene.Add(new Rectangle(new Vector3(0.3f, 0.05f, 0.6f), new Vector3(0.6f, 0, 0), new Vector3(0, 0.5f, 0.2f)),
+                    new Material { albedo = new Vector3(0.9f), Reflectivity = 1, Roughness = 0.2f, TwoSided = false, Name = "one-sided metal" });
                 break;
             default:
                 scene.Environment = new Vector3(0.2f);
