@@ -26,6 +26,11 @@ public struct Ray
     public int objIdx;
     /// <summary>The primitive (triangle, quad, sphere) hit inside the object, or <c>-1</c>.</summary>
     public int PrimIdx;
+    /// <summary>
+    /// The instant in the camera's shutter interval at which the ray travels (slide 11: motion blur samples the frame
+    /// time): a moving shape is met where it is at that instant. 0 unless set.
+    /// </summary>
+    public float Time;
     /// <summary>True when the ray hit the back of the surface: from inside a sphere or glass, or behind a sheet.</summary>
     public bool BackFacing;
     /// <summary>Barycentric or surface coordinates of the hit, for interpolated normals.</summary>
@@ -40,6 +45,7 @@ public struct Ray
         N = default;
         objIdx = -1;
         PrimIdx = -1;
+        Time = 0;
         BackFacing = false;
         u = v = 0;
     }

@@ -49,7 +49,8 @@ public class IterativePathTracer(Scene scene) : Kernel(scene)
             // BRDF (albedo / pi) times cos_i over the density 1 / (2 pi); the albedo is already in the throughput.
             throughput *= 2.0f * Vector3.Dot(ray.N, R);
             Vector3 I = ray.I;
-            ray = new Ray(I + R * EpsilonAt(I), R);
+            // the bounce happens at the same instant as the ray that arrived (motion blur)
+            ray = new Ray(I + R * EpsilonAt(I), R) { Time = ray.Time };
         }
         return radiance;
     }

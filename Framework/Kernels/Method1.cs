@@ -15,7 +15,8 @@ public class Method1(Scene scene) : DirectLightKernel(scene)
     {
         Vector3 I = ray.I;
         Vector3 R = DiffuseReflection(ray.N, ref rng);
-        Ray rayToHemisphere = new Ray(I + R * EpsilonAt(I), R, 1e34f);
+        // the same instant as the camera ray (motion blur)
+        Ray rayToHemisphere = new Ray(I + R * EpsilonAt(I), R, 1e34f) { Time = ray.Time };
         Scene.Intersect(ref rayToHemisphere);
         // The slide's "objIdx == LIGHT" test: the light's colour if a light's front (or the sky) was found, else black.
         Vector3 lightColor = Scene.Emittance(rayToHemisphere);

@@ -69,7 +69,8 @@ public class Method2(Scene scene) : DirectLightKernel(scene)
         // light is not behind surface point, trace shadow ray (IsOccluded: Intersect that stops at the first hit)
         // (EPSILON on the slide; the offset grows with the coordinates, see EpsilonAt: at either end of the shadow ray)
         float epsilon = MathF.Max(EpsilonAt(I), EpsilonAt(light.P));
-        return !scene.IsOccluded(new Ray(I + epsilon * L, L, dist - 2 * epsilon));
+        // at the same instant as the ray that found I (motion blur: what moves casts its shadow from where it is then)
+        return !scene.IsOccluded(new Ray(I + epsilon * L, L, dist - 2 * epsilon) { Time = ray.Time });
     }
 #endif
 
@@ -77,7 +78,7 @@ public class Method2(Scene scene) : DirectLightKernel(scene)
     {
         Vector3 R = DiffuseReflection(ray.N, ref rng);
         Vector3 I = ray.I;
-        Ray toSky = new Ray(I + R * EpsilonAt(I), R);
+        Ray toSky = new Ray(I + R * EpsilonAt(I), R) { Time = ray.Time }; // the same instant (motion blur)
         if (Scene.IsOccluded(toSky)) return BLACK;
         return 2.0f * PI * material.diffuse * INVPI * Scene.Environment * Vector3.Dot(R, ray.N);
     }

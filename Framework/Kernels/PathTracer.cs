@@ -49,7 +49,8 @@ public class PathTracer(Scene scene) : Kernel(scene)
         // continue in random direction
         Vector3 I = ray.I;
         Vector3 R = DiffuseReflection(ray.N, ref rng);
-        Ray newRay = new Ray(I + R * EpsilonAt(I), R);
+        // the bounce happens at the same instant as the ray that arrived (motion blur)
+        Ray newRay = new Ray(I + R * EpsilonAt(I), R) { Time = ray.Time };
         // update throughput
         Vector3 BRDF = material.albedo / PI;
         // PI * 2 * BRDF * Ei with Ei = Sample(newRay) * dot(N, R), the irradiance, the factors taken in another order (docs/PERFORMANCE.md)

@@ -10,7 +10,8 @@ public static class Scattering
     public static Ray Reflected(in Ray hit)
     {
         Vector3 I = hit.I, R = Reflect(hit.D, hit.N);
-        return new Ray(I + R * EpsilonAt(I), R);
+        // the bounce happens at the instant the ray arrived (motion blur: a moving shape is where it was then)
+        return new Ray(I + R * EpsilonAt(I), R) { Time = hit.Time };
     }
 
 #if !HANDOUT
@@ -40,11 +41,12 @@ public static class Scattering
         {
             float ratio = n1 / n2;
             radianceScale = ratio * ratio;
-            return new Ray(I + T * EpsilonAt(I), T);
+            // refracted or reflected, the new ray leaves at the instant the ray arrived (motion blur)
+            return new Ray(I + T * EpsilonAt(I), T) { Time = hit.Time };
         }
         radianceScale = 1f;
         Vector3 R = Reflect(hit.D, hit.N);
-        return new Ray(I + R * EpsilonAt(I), R);
+        return new Ray(I + R * EpsilonAt(I), R) { Time = hit.Time };
     }
 #endif
 }

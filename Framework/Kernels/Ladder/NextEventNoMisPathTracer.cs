@@ -64,7 +64,8 @@ public class NextEventNoMisPathTracer(Scene scene) : Kernel(scene)
             Vector3 R = CosineWeightedDiffuseReflection(ray.N, ref rng);
             countEmission = false;
             Vector3 I = ray.I;
-            ray = new Ray(I + R * EpsilonAt(I), R);
+            // the bounce happens at the same instant as the ray that arrived (motion blur)
+            ray = new Ray(I + R * EpsilonAt(I), R) { Time = ray.Time };
         }
         return radiance;
     }

@@ -49,7 +49,8 @@ public class RoulettePathTracer(Scene scene) : Kernel(scene)
             // BRDF (albedo / pi) times cos_i over the density cos_i / pi is the albedo, already in the throughput
             Vector3 R = CosineWeightedDiffuseReflection(ray.N, ref rng);
             Vector3 I = ray.I;
-            ray = new Ray(I + R * EpsilonAt(I), R);
+            // the bounce happens at the same instant as the ray that arrived (motion blur)
+            ray = new Ray(I + R * EpsilonAt(I), R) { Time = ray.Time };
         }
         return radiance;
     }
