@@ -37,6 +37,8 @@ public sealed class Camera
     public float NearClip { get; init; }
     /// <inheritdoc cref="NearClip"/>
     public float FarClip { get; init; } = float.PositiveInfinity;
+    /// <summary>When the shutter is open (a scene file's <c>shutter_open</c> and <c>shutter_close</c>): one instant, time 0, unless set.</summary>
+    public Shutter Shutter { get; init; }
 
     public Camera(Vector3 position, Vector3 target, Vector3 up, float fovDegrees, FovAxis axis = FovAxis.X)
     {
@@ -80,9 +82,12 @@ public sealed class Camera
         return Placed(Position, Position + forward * distance);
     }
 
-    /// <summary>This camera at <paramref name="position"/>, looking at <paramref name="target"/>, with all else kept.</summary>
-    private Camera Placed(Vector3 position, Vector3 target) =>
-        new(position, target, Up, FovDegrees, Axis) { Filter = Filter, Mirrored = Mirrored, NearClip = NearClip, FarClip = FarClip };
+    /// <summary>This camera with its shutter open over <paramref name="shutter"/>, all else kept (the window's B key).</summary>
+    public Camera WithShutter(Shutter shutter) => Placed(Position, Target, shutter);
+
+    /// <summary>This camera at <paramref name="position"/>, looking at <paramref name="target"/>, with all else kept (the shutter too, unless given).</summary>
+    private Camera Placed(Vector3 position, Vector3 target, Shutter? shutter = null) =>
+        new(position, target, Up, FovDegrees, Axis) { Filter = Filter, Mirrored = Mirrored, NearClip = NearClip, FarClip = FarClip, Shutter = shutter ?? Shutter };
 
     /// <summary>The precomputed ray generator for an image of <paramref name="width"/> by <paramref name="height"/> pixels.</summary>
     public CameraView ForImage(int width, int height)

@@ -41,7 +41,7 @@ public static class FrameRenderer
         var options = new ParallelOptions { MaxDegreeOfParallelism = settings.MaxThreads, CancellationToken = cancel };
         try
         {
-            RenderRows(kernel, accumulator, view, options, settings.Seed, firstSample, spp, firstColumn, endColumn, ref rays);
+            RenderRows(kernel, accumulator, view, ExposureOf(camera, kernel.Scene), options, settings.Seed, firstSample, spp, firstColumn, endColumn, ref rays);
         }
         catch (AggregateException e) when (e.InnerExceptions.Count > 0)
         {
@@ -52,7 +52,7 @@ public static class FrameRenderer
         return rays;
     }
 
-    private static void RenderRows(IKernel kernel, Accumulator accumulator, CameraView view, ParallelOptions options, uint seed,
+    private static void RenderRows(IKernel kernel, Accumulator accumulator, CameraView view, Shutter shutter, ParallelOptions options, uint seed,
         uint firstSample, int spp, int firstColumn, int endColumn, ref long rays)
     {
         // The first sample's stream key is the same for every pixel: one SplitMix64 per frame, not per pixel.
@@ -69,6 +69,7 @@ public static class FrameRenderer
                 {
                     var rng = s == 0 ? Rng.ForPixel(firstKey, (uint)pixel) : new Rng(seed, firstSample + (uint)s, (uint)pixel);
                     Ray ray = view.Generate(x, y, ref rng);
+                    ray.Time = shutter.SampleTime(ref rng);
                     accumulator.Add(pixel, kernel.Sample(ray, ref rng));
                 }
             }
@@ -92,8 +93,16 @@ public static class FrameRenderer
     {
         var rng = new Rng(seed, sample, (uint)(y * width + x));
         Ray ray = camera.ForImage(width, height).Generate(x, y, ref rng);
+        ray.Time = ExposureOf(camera, kernel.Scene).SampleTime(ref rng);
         return ForCameraRays(kernel).Sample(ray, ref rng);
     }
+
+    /// <summary>
+    /// The interval the camera rays' times are drawn from (slide 11's motion blur, after the pixel's position, as Mitsuba
+    /// draws them): the camera's shutter, in a scene where something moves; elsewhere the one instant it opens, for which
+    /// no random number is drawn, so that a still scene renders the same bytes whatever its shutter.
+    /// </summary>
+    public static Shutter ExposureOf(Camera camera, Scene scene) => scene.HasMotion ? camera.Shutter : Shutter.Instant(camera.Shutter.Open);
 
     /// <summary>The kernel that camera rays go to: <paramref name="kernel"/>, or for a scene that hides its lights, <see cref="HiddenEmitters"/> around it.</summary>
     private static IKernel ForCameraRays(IKernel kernel) => kernel.Scene.HideEmitters ? new HiddenEmitters(kernel) : kernel;
@@ -117,13 +126,13 @@ public static class FrameRenderer
         {
             for (int passed = 0; passed < 1000; passed++)
             {
-                Ray probe = new(ray.O, ray.D, ray.t);
+                Ray probe = new(ray.O, ray.D, ray.t) { Time = ray.Time };
                 scene.Intersect(ref probe);
                 if (!probe.Hit) return false;
                 if (!scene.GetMaterial(probe.objIdx).isLight) return true;
                 Vector3 I = probe.I;
                 float epsilon = RTTools.EpsilonAt(I);
-                ray = new Ray(I + epsilon * ray.D, ray.D, ray.t - probe.t - epsilon);
+                ray = new Ray(I + epsilon * ray.D, ray.D, ray.t - probe.t - epsilon) { Time = ray.Time };
             }
             return false;
         }
