@@ -5,7 +5,9 @@ namespace PathTracing.Acceleration;
 
 /// <summary>
 /// The engine behind <see cref="Scene.Intersect"/> and <see cref="Scene.IsOccluded"/>: every object's primitives in one
-/// BVH, the infinite planes beside it (a BVH cannot hold what has no bounds), and what a hit needs to set its normal.
+/// BVH, the infinite planes beside it (a BVH cannot hold what has no bounds), and what a hit needs to set its normal; and
+/// each shape that moves (<see cref="Moving"/>) in a geometry of its own, searched after the still one, and only in a scene
+/// that has any (a length test is all that a still scene pays).
 /// </summary>
 /// <remarks>
 /// A struct held in the <see cref="Scene"/>, so that the scene's calls reach the BVH with no pointer more than when the
@@ -17,16 +19,36 @@ internal readonly struct SceneGeometry
     private readonly PrimitiveInfo[] infos;
     private readonly Vector3[] cornerNormals;
     private readonly (Vector3 N, float d, int objIdx, int material)[] planes;
+    /// <summary>The shapes that move, each at rest (time 0) in a geometry of its own; empty in a still scene.</summary>
+    private readonly MovingGeometry[] moving;
 
-    /// <summary>Gathers the primitives of <paramref name="objects"/> (each with its own index as objIdx and material) and builds the BVH over them.</summary>
-    public SceneGeometry(IReadOnlyList<SceneObject> objects)
+    /// <summary>
+    /// Gathers the primitives of <paramref name="objects"/> (each with its own index as objIdx and material) and builds the BVH
+    /// over those that stay still, and one for each that moves.
+    /// </summary>
+    public SceneGeometry(IReadOnlyList<SceneObject> objects) : this(objects, i => objects[i].Shape is Moving ? null : objects[i].Shape)
     {
+        var parts = new List<MovingGeometry>();
+        for (int i = 0; i < objects.Count; i++)
+        {
+            if (objects[i].Shape is not Moving shape) continue;
+            int only = i;
+            parts.Add(new MovingGeometry(new SceneGeometry(objects, j => j == only ? shape.Shape : null), shape.Velocity, i));
+        }
+        moving = parts.ToArray();
+    }
+
+    /// <summary>The geometry of the shapes <paramref name="shapeOf"/> gives for the objects (null: none), as they are at rest.</summary>
+    private SceneGeometry(IReadOnlyList<SceneObject> objects, Func<int, Shape?> shapeOf)
+    {
+        moving = [];
         var sink = new PrimitiveSink();
         for (int i = 0; i < objects.Count; i++)
         {
+            if (shapeOf(i) is not Shape shape) continue;
             sink.ObjIdx = i;
             sink.Material = i;
-            objects[i].Shape.AppendTo(sink);
+            shape.AppendTo(sink);
         }
         bvh = new Bvh(System.Runtime.InteropServices.CollectionsMarshal.AsSpan(sink.Primitives));
         infos = new PrimitiveInfo[bvh.Primitives.Length];
@@ -44,11 +66,61 @@ internal readonly struct SceneGeometry
     /// <summary>The objects the infinite planes belong to.</summary>
     public IEnumerable<int> PlaneObjects => planes.Select(p => p.objIdx);
 
+    /// <summary>The objects that move.</summary>
+    public IEnumerable<int> MovingObjects => moving.Select(m => m.ObjIdx);
+
+    /// <summary>True when a shape moves: only then does a ray's time matter.</summary>
+    public bool HasMotion => moving.Length > 0;
+
+    /// <summary>Primitives in all the BVHs, the moving shapes' too.</summary>
+    public int PrimitiveCount => Primitives.Length + moving.Sum(m => m.Geometry.Primitives.Length);
+
     /// <summary>See <see cref="Scene.Intersect"/>.</summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     public void Intersect(ref Ray ray)
     {
         RayCounter.Add();
+        IntersectStill(ref ray);
+        if (moving.Length != 0) IntersectMoving(ref ray);
+    }
+
+    /// <summary>See <see cref="Scene.IsOccluded"/>.</summary>
+    public bool IsOccluded(in Ray ray)
+    {
+        RayCounter.Add();
+        return IsOccludedStill(in ray) || (moving.Length != 0 && IsOccludedByMoving(in ray));
+    }
+
+    /// <summary>
+    /// A moving shape at the ray's time is the shape at rest moved by time * velocity; the ray moved back by as much meets
+    /// the shape at rest at the same distance. A nearer hit than the ray's so far replaces it; its primitive index, which
+    /// is of the shape's own BVH, is left at -1 (as a plane's: no light moves, so light sampling never asks for it).
+    /// </summary>
+    [MethodImpl(MethodImplOptions.NoInlining)]
+    private void IntersectMoving(ref Ray ray)
+    {
+        foreach (MovingGeometry part in moving)
+        {
+            var atRest = new Ray(ray.O - ray.Time * part.Velocity, ray.D, ray.t);
+            part.Geometry.IntersectStill(ref atRest);
+            if (!atRest.Hit) continue;
+            (ray.t, ray.objIdx, ray.PrimIdx, ray.N, ray.BackFacing, ray.u, ray.v) = (atRest.t, atRest.objIdx, -1, atRest.N, atRest.BackFacing, atRest.u, atRest.v);
+        }
+    }
+
+    /// <summary>Whether a moving shape, where it is at the ray's time, lies on the ray (see <see cref="IntersectMoving"/>).</summary>
+    [MethodImpl(MethodImplOptions.NoInlining)]
+    private bool IsOccludedByMoving(in Ray ray)
+    {
+        foreach (MovingGeometry part in moving)
+            if (part.Geometry.IsOccludedStill(new Ray(ray.O - ray.Time * part.Velocity, ray.D, ray.t))) return true;
+        return false;
+    }
+
+    /// <summary>The nearest hit among the shapes that stay still.</summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private void IntersectStill(ref Ray ray)
+    {
         int planeHit = -1;
         for (int i = 0; i < planes.Length; i++)
         {
@@ -79,10 +151,9 @@ internal readonly struct SceneGeometry
         }
     }
 
-    /// <summary>See <see cref="Scene.IsOccluded"/>.</summary>
-    public bool IsOccluded(in Ray ray)
+    /// <summary>Whether a shape that stays still lies on the ray.</summary>
+    private bool IsOccludedStill(in Ray ray)
     {
-        RayCounter.Add();
         for (int i = 0; i < planes.Length; i++)
         {
             float t = PlaneDistance(i, in ray);
@@ -122,3 +193,6 @@ internal readonly struct SceneGeometry
     private float PlaneDistance(int i, in Ray ray) =>
         -(Vector3.Dot(planes[i].N, ray.O) + planes[i].d) / Vector3.Dot(planes[i].N, ray.D);
 }
+
+/// <summary>A shape that moves: its geometry at rest (time 0), its velocity, and the object it is.</summary>
+internal sealed record MovingGeometry(SceneGeometry Geometry, Vector3 Velocity, int ObjIdx);

@@ -159,8 +159,11 @@ public sealed class Scene
     /// </summary>
     public float LightPdf(float distance, float lightArea, float cos_o) => lights.LightPdf(distance, lightArea, cos_o);
 
-    /// <summary>Number of primitives (triangles, quads, spheres) in the BVH.</summary>
-    public int PrimitiveCount => prepared ? geometry.Primitives.Length : 0;
+    /// <summary>Number of primitives (triangles, quads, spheres) in the BVHs.</summary>
+    public int PrimitiveCount => prepared ? geometry.PrimitiveCount : 0;
+
+    /// <summary>True when a shape moves (<see cref="Moving"/>): only then does a ray's <see cref="Ray.Time"/> matter, and only then does a camera sample draw one.</summary>
+    public bool HasMotion => Prepare().geometry.HasMotion;
 
     /// <summary>The BVH over the primitives, for tests that look at how it stores them.</summary>
     internal Bvh Accelerator => geometry.Bvh;
@@ -177,6 +180,9 @@ public sealed class Scene
             foreach (int plane in geometry.PlaneObjects)
                 if (materials[plane].isLight)
                     throw new InvalidOperationException($"scene '{Name}': an infinite plane cannot be a light (it has no finite area to sample)");
+            foreach (int moving in geometry.MovingObjects)
+                if (materials[moving].isLight)
+                    throw new InvalidOperationException($"scene '{Name}': '{objects[moving].Name}' is a light that moves, which is not supported (light sampling picks points on the lights at rest)");
             lights = new LightTable(geometry, materials);
             prepared = true;
         }
