@@ -18,6 +18,7 @@ public static class SceneLibrary
         new("lecture", "the lecture's room: diffuse, mirror and glass spheres, one area light (640x360)", Lecture.Create),
         new("cornell", "the Cornell box of cbox-boxes.xml, rebuilt in C# (200x200)", Cornell.Create),
         new("furnace", "white furnace: a sphere of albedo 0.5 under uniform light 1 (64x64)", Furnace.Create),
+        new("motion", "motion blur: the Cornell box with a flying ball and a sliding box, shutter open from 0 to 1 (200x200)", Motion.Create),
     ];
 
     /// <summary>The built-in scene of that name, or a scene file at that path.</summary>
