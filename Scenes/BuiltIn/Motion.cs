@@ -6,8 +6,8 @@ namespace PathTracing.Scenes.BuiltIn;
 /// <summary>
 /// Motion blur (slide 11): the Cornell box of <see cref="Cornell"/>, its tall box kept, with a ball that flies across the
 /// room and a box that slides towards the camera while the shutter is open, from time 0 to 1. Each camera sample sees them
-/// where they are at its own time, so they are smeared along their paths, and so are their shadows; a still ball beside
-/// them stays sharp. Window key B closes the shutter (the still picture at time 0) and opens it again.
+/// where they are at its own time, so they are smeared along their paths, and so are their shadows; a still mirror ball
+/// beside them stays sharp, and shows them blurred. Window key B closes the shutter (the still picture at time 0) and opens it again.
 /// </summary>
 public static class Motion
 {
@@ -33,7 +33,8 @@ public static class Motion
         scene.Add(new Moving(new Sphere(new Vector3(-0.6f, 1.3f, 0.2f), 0.2f), new Vector3(1.1f, -0.2f, 0)),
             Material.Diffuse(new Vector3(0.8f, 0.6f, 0.15f), "yellow"), "flying ball");
         scene.Add(new Moving(new Box(Scale(0.2f) * RotateY(-18) * Translate(0.4f, 0.2f, -0.2f)), new Vector3(-0.35f, 0, 0.3f)), white, "sliding box");
-        scene.Add(new Sphere(new Vector3(-0.45f, 0.15f, 0.55f), 0.15f), Material.Diffuse(new Vector3(0.2f, 0.3f, 0.8f), "blue"), "still ball");
+        // A mirror ball that stays still: sharp itself, it shows the others blurred, as its mirror rays carry the camera ray's time.
+        scene.Add(new Sphere(new Vector3(-0.45f, 0.2f, 0.5f), 0.2f), Material.Mirror(new Vector3(0.9f)), "still mirror ball");
         scene.Add(Rectangle.FromTransform(Scale(0.25f, 0.2f, 1) * RotateX(90) * Translate(0, 1.99f, 0)),
             Material.Light(new Vector3(17, 12, 4)), "light");
         return scene;
