@@ -68,9 +68,20 @@ public static partial class MitsubaLoader
             float near = plugin.Float("near_clip", 1e-2f), far = plugin.Float("far_clip", 1e4f);
             if (!(near > 0) || !float.IsFinite(near)) throw context.Error(plugin.At("near_clip"), $"near_clip {near} must be a positive distance");
             if (!(far > near)) throw context.Error(plugin.At(plugin.Has("far_clip") ? "far_clip" : "near_clip"), $"near_clip {near} must be less than far_clip {far}");
+            // Mitsuba's shutter, both 0 unless given: each sample's time is uniform between them (what moves is blurred).
+            float open = plugin.Float("shutter_open", 0), close = plugin.Float("shutter_close", 0);
+            if (!(close >= open))
+                throw context.Error(plugin.At(plugin.Has("shutter_close") ? "shutter_close" : "shutter_open"), $"shutter_close {close} is before shutter_open {open}; the shutter cannot close before it opens (as in Mitsuba)");
             try
             {
-                scene.Camera = new Camera(position, position + forward, up, fov, axis) { Filter = filter, Mirrored = mirrored, NearClip = near, FarClip = far };
+                scene.Camera = new Camera(position, position + forward, up, fov, axis)
+                {
+                    Filter = filter,
+                    Mirrored = mirrored,
+                    NearClip = near,
+                    FarClip = far,
+                    Shutter = new Shutter(open, close),
+                };
             }
             catch (ArgumentException e)
             {

@@ -36,6 +36,7 @@ public static partial class MitsubaLoader
 
             var bsdfs = plugin.ChildrenOf("bsdf");
             var emitters = plugin.ChildrenOf("emitter");
+            shape = WithVelocity(plugin, shape, emitters.Count > 0);
             if (bsdfs.Count > 1) throw context.Error(bsdfs[1].At, "a shape takes one <bsdf>");
             if (emitters.Count > 1) throw context.Error(emitters[1].At, "a shape takes one <emitter>");
             Material? bsdf = bsdfs.Count == 1 ? Material(bsdfs[0].Target) : null;
@@ -67,6 +68,18 @@ public static partial class MitsubaLoader
         }
 
         private static bool FlipNormals(MitsubaPlugin plugin) => plugin.Boolean("flip_normals", false);
+
+        /// <summary>
+        /// This project's extension, not Mitsuba's (which has no moving shapes): a shape's <c>&lt;vector name="velocity"&gt;</c>
+        /// moves it by time * velocity, so that the sensor's shutter blurs it (docs/SCENE-FILES.md). None, or zero: it stays still.
+        /// </summary>
+        private Shape WithVelocity(MitsubaPlugin plugin, Shape shape, bool emits)
+        {
+            Vector3 velocity = plugin.Point("velocity", Vector3.Zero);
+            if (velocity == Vector3.Zero) return shape;
+            if (emits) throw context.Error(plugin.At("velocity"), "a shape with an area emitter cannot move: moving lights are not supported");
+            return new Moving(shape, velocity);
+        }
 
         private Shape Rectangle(MitsubaPlugin plugin)
         {
