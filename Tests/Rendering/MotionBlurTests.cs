@@ -33,13 +33,15 @@ public class MotionBlurTests(ITestOutputHelper output)
     /// probability about 1e-4; a time drawn wrongly puts a moving shape or its shadow somewhere else in a whole block, tens of
     /// standard errors. The scenes and kernels: on <c>motion</c>, <c>pathtracer.nee</c> (bounces and shadow rays) and
     /// <c>method2</c> (shadow rays from the camera's hit); on <see cref="SlidingUnderALamp"/>, where bounces and mirror rays
-    /// decide what is seen, <c>pathtracer</c> (its shadows are found by bounces) and <c>pathtracer.nee</c> (in the mirror).
+    /// decide what is seen, <c>pathtracer</c> (its shadows are found by bounces) and <c>pathtracer.nee</c> (in the mirror, and in
+    /// a rough metal in its place).
     /// </summary>
     [Theory]
     [InlineData("motion", "pathtracer.nee")]
     [InlineData("motion", "method2")]
     [InlineData("sliding", "pathtracer")]
     [InlineData("sliding", "pathtracer.nee")]
+    [InlineData("sliding glossy", "pathtracer.nee")]
     public void The_blurred_picture_is_the_average_of_the_still_pictures_over_the_shutter(string scene, string kernel)
     {
         ComparisonResult result = CompareWithStills(scene, kernel, TimeDraw.PerSample);
@@ -52,7 +54,7 @@ public class MotionBlurTests(ITestOutputHelper output)
     /// both: the box's shadow, which the plain path tracer finds only by its bounces, and its image in the mirror are where the
     /// bounce and the mirror ray say the box is.
     /// </summary>
-    internal static Scene SlidingUnderALamp()
+    internal static Scene SlidingUnderALamp(bool glossy = false)
     {
         var scene = new Scene("sliding")
         {
@@ -62,11 +64,11 @@ public class MotionBlurTests(ITestOutputHelper output)
         scene.Add(Rectangle.FromTransform(Matrix4x4.CreateScale(0.6f) * Transforms.RotateX(90) * Transforms.Translate(0, 1.5f, 0)), Material.Light(new Vector3(4)), "lamp");
         scene.Add(new Moving(Box.FromCorners(new Vector3(-0.7f, 0, -0.2f), new Vector3(-0.3f, 0.4f, 0.2f)), new Vector3(1, 0, 0)),
             Material.Diffuse(new Vector3(0.7f, 0.3f, 0.2f)), "sliding box");
-        scene.Add(Rectangle.FromTransform(Matrix4x4.CreateScale(1.5f, 0.8f, 1) * Transforms.Translate(0, 0.8f, -1.2f)), Material.Mirror(new Vector3(0.9f)), "mirror");
+        scene.Add(Rectangle.FromTransform(Matrix4x4.CreateScale(1.5f, 0.8f, 1) * Transforms.Translate(0, 0.8f, -1.2f)), glossy ? Material.Glossy(new Vector3(0.9f), 0.1f) : Material.Mirror(new Vector3(0.9f)), "mirror");
         return scene;
     }
 
-    private static Scene Named(string scene) => scene == "motion" ? Motion.Create() : SlidingUnderALamp();
+    private static Scene Named(string scene) => scene == "motion" ? Motion.Create() : SlidingUnderALamp(glossy: scene == "sliding glossy");
 
     /// <summary>What a broken renderer does with the time.</summary>
     public enum TimeDraw
@@ -100,7 +102,7 @@ public class MotionBlurTests(ITestOutputHelper output)
     /// moving shapes' shadows stay where they start (measured mean z^2 443, max |z| 92). The framework's own shadow ray
     /// (Method2.VisibleLight) without the time, tried once, failed <c>pathtracer.nee</c>'s comparison on <c>motion</c> the same
     /// way (68, 39), a diffuse bounce without it <c>pathtracer</c>'s on <c>sliding</c> (3.2, 7.2), a mirror ray without it
-    /// <c>pathtracer.nee</c>'s there (4.2, 13).
+    /// <c>pathtracer.nee</c>'s there (4.2, 13), a rough metal's ray without it <c>pathtracer.nee</c>'s with the metal (2.6, 9.5).
     /// </summary>
     [Fact]
     public void Shadow_rays_that_forget_the_time_fail_the_comparison()
