@@ -61,6 +61,25 @@ internal static class CliOptions
             DurationText.TryParse(text, out TimeSpan duration, out string problem) ? (duration, null) : (null, problem)),
     };
 
+    /// <summary><c>--shutter OPEN,CLOSE</c>, or one time for a shutter closed at that instant (the still picture then).</summary>
+    public static Option<Shutter?> Shutter() => new("--shutter")
+    {
+        Description = "when the shutter is open, OPEN,CLOSE (0,1), or one instant T (a still picture) [default: the scene's]; what moves is blurred",
+        HelpName = "OPEN,CLOSE",
+        CustomParser = result => Parse<Shutter?>(result, "--shutter", ParseShutter),
+    };
+
+    private static (Shutter?, string?) ParseShutter(string text)
+    {
+        string[] parts = text.Split(',');
+        var times = new float[parts.Length];
+        for (int i = 0; i < parts.Length; i++)
+            if (parts.Length > 2 || !float.TryParse(parts[i], NumberStyles.Float, CultureInfo.InvariantCulture, out times[i]) || !float.IsFinite(times[i]))
+                return (null, $"'{text}' is not a time T or two times OPEN,CLOSE (0,1)");
+        if (times.Length == 2 && !(times[1] >= times[0])) return (null, $"'{text}': the shutter closes at {parts[1]}, before it opens at {parts[0]}");
+        return (times.Length == 1 ? PathTracing.Shutter.Instant(times[0]) : new PathTracing.Shutter(times[0], times[1]), null);
+    }
+
     private static (int?, string?) PositiveInteger(string text, int max) =>
         int.TryParse(text, NumberStyles.AllowLeadingSign, CultureInfo.InvariantCulture, out int value) && value >= 1 && value <= max
             ? (value, null)

@@ -5,7 +5,8 @@ using PathTracing.Scenes;
 namespace PathTracing.Rendering.Cli;
 
 /// <summary>How a headless render of a <see cref="RenderJob"/> runs and where it writes; null means "the scene's default".</summary>
-internal sealed record RenderRequest(int? SamplesPerPixel, TimeSpan? Time, int SamplesPerFrame, int? Threads, float Exposure, string? Out);
+internal sealed record RenderRequest(int? SamplesPerPixel, TimeSpan? Time, int SamplesPerFrame, int? Threads, float Exposure, string? Out,
+    Shutter? Shutter = null);
 
 /// <summary>
 /// <c>render</c>: renders a scene headless, progressively, and writes the average as a PNG (tone mapped)
@@ -38,14 +39,15 @@ internal static class RenderCommand
             Description = "the image to write: .png (tone mapped 8-bit sRGB) or .pfm (linear float) [default: <scene>-<kernel>.png]",
             HelpName = "file",
         };
+        Option<Shutter?> shutter = CliOptions.Shutter();
         var command = new Command("render", "render a scene headless and write a PNG or PFM")
         {
-            scene, kernel, spp, time, size, seed, threads, spf, exposure, output,
+            scene, kernel, spp, time, size, seed, threads, spf, exposure, output, shutter,
         };
         command.SetAction(result => Cli.Guard(context, () => Execute(context,
             result.GetValue(scene) ?? SceneLibrary.DefaultName, result.GetValue(kernel), result.GetValue(size), result.GetValue(seed),
             new RenderRequest(result.GetValue(spp), result.GetValue(time), result.GetValue(spf) ?? 1, result.GetValue(threads),
-                result.GetValue(exposure), result.GetValue(output)))));
+                result.GetValue(exposure), result.GetValue(output), result.GetValue(shutter)))));
         return command;
     }
 
@@ -65,6 +67,7 @@ internal static class RenderCommand
     public static int Render(CliContext context, RenderJob job, ImageSize? requestedSize, RenderRequest request)
     {
         Scene scene = job.Scene;
+        if (request.Shutter is Shutter shutter) scene.Camera = scene.Camera.WithShutter(shutter);
         string kernelName = job.Kernel;
         string path = request.Out ?? $"{SceneSetup.SceneLabel(job.SceneArgument)}-{kernelName}.png";
         OutputFile.FormatOf(path);
