@@ -16,6 +16,7 @@ public static class KeyHelp
         ("[ ] or PgDn PgUp", "samples per pixel per frame, 1..16 (the first frame after a reset takes 1)"),
         ("P", "save the average as PNG and linear PFM"),
         ("V", "noise view: standard error of each pixel's mean, black 0 .. white; blue: no estimate yet"),
+        ("B", "shutter open / closed: motion blur on, or the still picture at its opening; resets"),
         ("F", "split screen: two kernels, each renders the whole frame, each half shows its own (method1 | method2)"),
         ("I", "show objIdx, distance t and material under the mouse"),
         ("O", "hide / show the text overlay"),

@@ -39,7 +39,7 @@ public sealed class KeyRouter(LiveSession session)
     public bool KeyDown(Key key, bool shift, bool isRepeat = false, bool altOrControl = false)
     {
         keyDownActed = false;
-        if (isRepeat && key is Key.Space or Key.F or Key.V or Key.I or Key.O or Key.H or Key.P or Key.R or Key.Home or Key.F11) return false;
+        if (isRepeat && key is Key.Space or Key.B or Key.F or Key.V or Key.I or Key.O or Key.H or Key.P or Key.R or Key.Home or Key.F11) return false;
         if (TypedCharacterDecides(key) || (altOrControl && key != Key.Escape)) return false;
         keyDownActed = session.HandleKey(key, shift);
         return keyDownActed;

@@ -61,6 +61,7 @@ public sealed partial class LiveSession
                     // throws is then a kernel failure on screen, not an exception out of the window's KeyDown.
                     Restart();
                     break;
+                case Key.B: ToggleShutter(); break;
                 case Key.I: ShowInfo = !ShowInfo; break;
                 case Key.O: ShowOverlay = !ShowOverlay; break;
                 case Key.H: ShowHelp = !ShowHelp; break;
@@ -101,6 +102,20 @@ public sealed partial class LiveSession
         else leftKernelIndex = index;
         Restart();
         return true;
+    }
+
+    /// <summary>The shutter B opens again: the one it closed, or, for a scene whose shutter was closed, one unit of time.</summary>
+    private Shutter? openShutter;
+
+    /// <summary>B: motion blur off, the shutter closed at its opening (the still picture then), or on again; restarts.</summary>
+    private void ToggleShutter()
+    {
+        Shutter shutter = camera.Shutter;
+        if (shutter.Length > 0) openShutter = shutter;
+        camera = camera.WithShutter(shutter.Length > 0 ? Shutter.Instant(shutter.Open) : openShutter ?? new Shutter(shutter.Open, shutter.Open + 1));
+        message = $"B: {camera.Shutter}, motion blur {(camera.Shutter.Length > 0 ? "on" : "off")}{(Scene.HasMotion ? "" : " (nothing in this scene moves)")}";
+        messageUntil = Stopwatch.GetTimestamp() + 4 * Stopwatch.Frequency;
+        Restart();
     }
 
     private void Move(Vector3 direction)

@@ -63,6 +63,7 @@ public sealed partial class LiveSession
         lock (gate) (current, w, h) = (camera, width, height);
         if (x < 0 || y < 0 || x >= w || y >= h) return null;
         Ray ray = current.ForImage(w, h).Generate(x + 0.5f, y + 0.5f);
+        ray.Time = current.Shutter.Open; // what moves, where it is as the shutter opens
         Scene.Intersect(ref ray);
         if (!ray.Hit) return string.Create(CultureInfo.InvariantCulture, $"({x},{y}) objIdx -1: no hit");
         Material material = Scene.GetMaterial(ray);
