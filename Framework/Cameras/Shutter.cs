@@ -13,7 +13,7 @@ public readonly record struct Shutter
         if (!float.IsFinite(open) || !float.IsFinite(close))
             throw new ArgumentException($"shutter: the times {open} and {close} must be finite");
         if (!(close >= open))
-            throw new ArgumentException($"shutter: it closes at {close}, before it opens at {open} (as Mitsuba, the closing time may not be earlier)");
+            throw new ArgumentException($"shutter: it closes at {close}, before it opens at {open} (as in Mitsuba, it may not close earlier than it opens)");
         Open = open;
         Close = close;
     }
