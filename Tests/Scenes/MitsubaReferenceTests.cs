@@ -143,6 +143,12 @@ public sealed class MitsubaReferenceTests(ITestOutputHelper output)
     [InlineData("check-sky.xml", "pathtracer", "pathtracer", 512, 32768)]
     [InlineData("check-sky.xml", "pathtracer", "pathtracer.nee", 256, 32768)]
     [InlineData("check-sky.xml", "pathtracer", "pathtracer.nee-nomis", 256, 32768)]
+    [InlineData("check-glossy-direct.xml", "method2", "method2", 256, 32768)]
+    [InlineData("check-glossy-direct.xml", "method2", "method1", 1024, 32768)]
+    [InlineData("check-glossy-path.xml", "pathtracer", "pathtracer", 512, 32768)]
+    [InlineData("check-glossy-path.xml", "pathtracer", "pathtracer.iterative", 512, 32768)]
+    [InlineData("check-glossy-path.xml", "pathtracer", "pathtracer.nee", 256, 32768)]
+    [InlineData("check-glossy-path.xml", "pathtracer", "pathtracer.nee-nomis", 256, 32768)]
     [InlineData("check-lights.xml", "method2", "method2", 256, 65536)]
     [InlineData("check-lights.xml", "method2", "method1", 512, 65536)]
     public void Check_scene_matches_Mitsuba(string file, string integratorKernel, string kernel, int spp, int referenceSpp)
