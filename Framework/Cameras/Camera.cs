@@ -17,6 +17,7 @@ public enum FovAxis
 /// degrees along <see cref="Axis"/>. It is Mitsuba's <c>perspective</c> sensor with a <c>lookat</c>
 /// transform: image x runs to the camera's right (Cross(forward, up)), image y runs down, and each
 /// pixel is sampled as its <see cref="Filter"/> weighs the image (uniformly over its area unless told otherwise).
+/// With an <see cref="ApertureRadius"/> it is Mitsuba's <c>thinlens</c>: a lens focused at <see cref="FocusDistance"/>.
 /// </summary>
 public sealed class Camera
 {
@@ -38,6 +39,28 @@ public sealed class Camera
     /// <inheritdoc cref="NearClip"/>
     public float FarClip { get; init; } = float.PositiveInfinity;
 
+    /// <summary>
+    /// The radius of the lens, in scene units (Mitsuba's <c>thinlens</c> <c>aperture_radius</c>): 0, the default, is the
+    /// pinhole, where everything is sharp; a larger lens blurs what lies nearer or farther than <see cref="FocusDistance"/>.
+    /// </summary>
+    public float ApertureRadius
+    {
+        get;
+        init => field = value >= 0 && float.IsFinite(value) ? value
+            : throw new ArgumentException($"camera: aperture radius {value} must be a finite distance of 0 or more");
+    }
+
+    /// <summary>
+    /// How far in front of the lens the plane that is sharp lies, measured along the view direction (Mitsuba's
+    /// <c>focus_distance</c>): the distance to <see cref="Target"/> unless set. Only a lens (<see cref="ApertureRadius"/> above 0) shows it.
+    /// </summary>
+    public float FocusDistance
+    {
+        get;
+        init => field = value > 0 && float.IsFinite(value) ? value
+            : throw new ArgumentException($"camera: focus distance {value} must be a positive finite distance");
+    }
+
     public Camera(Vector3 position, Vector3 target, Vector3 up, float fovDegrees, FovAxis axis = FovAxis.X)
     {
         if (!(fovDegrees > 0 && fovDegrees < 180))
@@ -52,6 +75,7 @@ public sealed class Camera
         Up = up;
         FovDegrees = fovDegrees;
         Axis = axis;
+        FocusDistance = forward.Length();
     }
 
     public Vector3 Forward => Vector3.Normalize(Target - Position);
@@ -80,9 +104,17 @@ public sealed class Camera
         return Placed(Position, Position + forward * distance);
     }
 
+    /// <summary>This camera with a lens of radius <paramref name="apertureRadius"/> focused at <paramref name="focusDistance"/> (0: the pinhole).</summary>
+    public Camera WithLens(float apertureRadius, float focusDistance) => Placed(Position, Target, apertureRadius, focusDistance);
+
     /// <summary>This camera at <paramref name="position"/>, looking at <paramref name="target"/>, with all else kept.</summary>
-    private Camera Placed(Vector3 position, Vector3 target) =>
-        new(position, target, Up, FovDegrees, Axis) { Filter = Filter, Mirrored = Mirrored, NearClip = NearClip, FarClip = FarClip };
+    private Camera Placed(Vector3 position, Vector3 target) => Placed(position, target, ApertureRadius, FocusDistance);
+
+    private Camera Placed(Vector3 position, Vector3 target, float apertureRadius, float focusDistance) =>
+        new(position, target, Up, FovDegrees, Axis)
+        {
+            Filter = Filter, Mirrored = Mirrored, NearClip = NearClip, FarClip = FarClip, ApertureRadius = apertureRadius, FocusDistance = focusDistance,
+        };
 
     /// <summary>The precomputed ray generator for an image of <paramref name="width"/> by <paramref name="height"/> pixels.</summary>
     public CameraView ForImage(int width, int height)
@@ -102,7 +134,7 @@ public sealed class Camera
         Vector3 forward = Forward, right = Right, up = Vector3.Cross(right, forward);
         if (Mirrored) right = -right;
         return new CameraView(Position, forward, right * (2 * tanX / width), up * (-2 * tanY / height),
-            forward - right * tanX + up * tanY, width, height, Filter, NearClip, FarClip);
+            forward - right * tanX + up * tanY, width, height, Filter, NearClip, FarClip, ApertureRadius, FocusDistance, right, up);
     }
 }
 
@@ -111,14 +143,21 @@ public readonly struct CameraView
 {
     private readonly Vector3 position, pixelRight, pixelDown, topLeft;
     private readonly float nearClip, farClip;
+    /// <summary>The lens: its radius (0 for the pinhole), the distance to the plane of focus, and its disk's axes scaled by the radius.</summary>
+    private readonly float apertureRadius, focusDistance;
+    private readonly Vector3 lensRight, lensUp;
     /// <summary>The camera's filter, or null for the box (the commonest case, then a single test per sample).</summary>
     private readonly PixelFilter? filter;
     public readonly int Width, Height;
     public readonly Vector3 Forward;
 
     internal CameraView(Vector3 position, Vector3 forward, Vector3 pixelRight, Vector3 pixelDown, Vector3 topLeft, int width, int height,
-        PixelFilter filter, float nearClip, float farClip)
+        PixelFilter filter, float nearClip, float farClip, float apertureRadius, float focusDistance, Vector3 right, Vector3 up)
     {
+        this.apertureRadius = apertureRadius;
+        this.focusDistance = focusDistance;
+        lensRight = apertureRadius * right;
+        lensUp = apertureRadius * up;
         this.nearClip = nearClip;
         this.farClip = farClip;
         this.filter = filter.IsBox ? null : filter;
@@ -131,7 +170,10 @@ public readonly struct CameraView
         Height = height;
     }
 
-    /// <summary>The ray through image position (<paramref name="x"/>, <paramref name="y"/>) in pixels from the top-left corner.</summary>
+    /// <summary>
+    /// The pinhole's ray through image position (<paramref name="x"/>, <paramref name="y"/>) in pixels from the top-left
+    /// corner: from the centre of the lens, whatever its aperture.
+    /// </summary>
     public Ray Generate(float x, float y)
     {
         Vector3 d = topLeft + x * pixelRight + y * pixelDown;
@@ -143,14 +185,36 @@ public readonly struct CameraView
     }
 
     /// <summary>
+    /// The ray through image position (<paramref name="x"/>, <paramref name="y"/>) that leaves the lens at
+    /// <paramref name="lens"/>, a point of the unit disk (scaled by the aperture): it is aimed at the point where the
+    /// pinhole's ray meets the plane of focus, so what lies on that plane is sharp and the rest is blurred.
+    /// </summary>
+    public Ray Generate(float x, float y, Vector2 lens)
+    {
+        Vector3 d = topLeft + x * pixelRight + y * pixelDown;
+        Vector3 offset = lens.X * lensRight + lens.Y * lensUp;
+        // The pinhole's d is 1 along the view direction, so focusDistance * d lies on the plane of focus; from the lens
+        // point that is focusDistance * toFocus away, and toFocus is also 1 along the view direction (clipping as above).
+        Vector3 toFocus = d - offset / focusDistance;
+        float length = toFocus.Length();
+        return new(position + offset + nearClip * toFocus, toFocus / length,
+            farClip == float.PositiveInfinity ? Ray.NoLimit : (farClip - nearClip) * length);
+    }
+
+    /// <summary>
     /// The ray through a random point for pixel (<paramref name="px"/>, <paramref name="py"/>): uniform over the
-    /// pixel (the box), or distributed as the camera's <see cref="Camera.Filter"/> around its centre.
+    /// pixel (the box), or distributed as the camera's <see cref="Camera.Filter"/> around its centre; with a lens
+    /// (<see cref="Camera.ApertureRadius"/>), from a random point of the lens.
     /// </summary>
     public Ray Generate(int px, int py, ref Rng rng)
     {
         float jx = rng.RandomFloat(), jy = rng.RandomFloat();
         // No filter is the box (also for a default CameraView, which no camera made).
-        if (filter is null) return Generate(px + jx, py + jy);
-        return Generate(filter.Position(px, Width, jx), filter.Position(py, Height, jy));
+        float x = filter is null ? px + jx : filter.Position(px, Width, jx);
+        float y = filter is null ? py + jy : filter.Position(py, Height, jy);
+        // The pinhole draws no more random numbers: without a lens the rays are those of before, to the bit.
+        if (apertureRadius == 0) return Generate(x, y);
+        // Depth of field (slide 11): sample the aperture, a uniform point of the lens.
+        return Generate(x, y, RTTools.RandomPointOnDisk(ref rng));
     }
 }

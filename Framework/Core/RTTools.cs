@@ -102,6 +102,31 @@ public static class RTTools
     /// <summary>The density of <see cref="UniformSphere"/>.</summary>
     public const float UniformSpherePdf = 1f / (4f * PI);
 
+    /// <summary>
+    /// A point uniformly distributed over the unit disk, density 1 / pi per unit area (<see cref="RandomPointOnDiskPdf"/>):
+    /// the point of the lens a camera ray leaves from (slide 11, depth of field: sample the aperture).
+    /// </summary>
+    /// <remarks>
+    /// Shirley's concentric map, as Mitsuba's <c>warp::square_to_uniform_disk_concentric</c>: each square ring of
+    /// [-1, 1]² around the centre becomes the circle of the same half-width, its sides spread evenly over the angle, so
+    /// equal areas stay equal (a radius of sqrt(u) and an angle of 2 pi v would be as uniform, but distort more).
+    /// </remarks>
+    public static Vector2 RandomPointOnDisk(ref Rng rng)
+    {
+        float a = 2 * rng.RandomFloat() - 1, b = 2 * rng.RandomFloat() - 1;
+        if (a == 0 && b == 0) return Vector2.Zero;
+        float r, phi;
+        if (MathF.Abs(a) > MathF.Abs(b))
+            (r, phi) = (a, PI / 4 * (b / a));
+        else
+            (r, phi) = (b, PI / 2 - PI / 4 * (a / b));
+        (float sin, float cos) = MathF.SinCos(phi);
+        return new Vector2(r * cos, r * sin);
+    }
+
+    /// <summary>The density of <see cref="RandomPointOnDisk"/>: 1 / pi over the unit disk.</summary>
+    public const float RandomPointOnDiskPdf = INVPI;
+
     /// <summary>The mirror direction of <paramref name="D"/> about the unit normal <paramref name="N"/>: D - 2 (D.N) N.</summary>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     public static Vector3 Reflect(Vector3 D, Vector3 N) => D - 2f * Vector3.Dot(D, N) * N;
