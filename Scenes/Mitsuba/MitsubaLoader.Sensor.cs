@@ -7,11 +7,14 @@ public static partial class MitsubaLoader
 {
     private sealed partial class Builder
     {
-        /// <summary>The <c>perspective</c> sensor with its <c>film</c> and <c>sampler</c>: the camera, the image size and the sample count.</summary>
+        /// <summary>
+        /// The <c>perspective</c> sensor, or <c>thinlens</c> (the same with a lens), with its <c>film</c> and <c>sampler</c>:
+        /// the camera, the image size and the sample count.
+        /// </summary>
         private void Sensor(XElement element, Scene scene)
         {
             var plugin = new MitsubaPlugin(context, element);
-            if (plugin.Type != "perspective") Unsupported(context, plugin, "perspective");
+            if (plugin.Type is not ("perspective" or "thinlens")) Unsupported(context, plugin, "perspective", "thinlens");
             plugin.CheckChildren("film", "sampler");
             // An off-centre principal point shifts the image: refused, not warned about.
             foreach (string offset in (string[])["principal_point_offset_x", "principal_point_offset_y"])
@@ -68,9 +71,13 @@ public static partial class MitsubaLoader
             float near = plugin.Float("near_clip", 1e-2f), far = plugin.Float("far_clip", 1e4f);
             if (!(near > 0) || !float.IsFinite(near)) throw context.Error(plugin.At("near_clip"), $"near_clip {near} must be a positive distance");
             if (!(far > near)) throw context.Error(plugin.At(plugin.Has("far_clip") ? "far_clip" : "near_clip"), $"near_clip {near} must be less than far_clip {far}");
+            (float aperture, float focus) = plugin.Type == "thinlens" ? Lens(plugin, far) : (0f, 1f);
             try
             {
-                scene.Camera = new Camera(position, position + forward, up, fov, axis) { Filter = filter, Mirrored = mirrored, NearClip = near, FarClip = far };
+                scene.Camera = new Camera(position, position + forward, up, fov, axis)
+                {
+                    Filter = filter, Mirrored = mirrored, NearClip = near, FarClip = far, ApertureRadius = aperture, FocusDistance = focus,
+                };
             }
             catch (ArgumentException e)
             {
@@ -78,6 +85,24 @@ public static partial class MitsubaLoader
             }
             if (plugin.SingleChildOf("sampler") is XElement sampler) Sampler(sampler, scene);
             plugin.WarnUnused();
+        }
+
+        /// <summary>
+        /// A <c>thinlens</c> sensor's lens: <c>aperture_radius</c>, which Mitsuba requires, and <c>focus_distance</c>, along
+        /// the view direction, which is the far clipping plane's distance (<paramref name="farClip"/>) unless given, as in Mitsuba.
+        /// </summary>
+        private (float ApertureRadius, float FocusDistance) Lens(MitsubaPlugin plugin, float farClip)
+        {
+            if (!plugin.Has("aperture_radius"))
+                throw context.Error(plugin.Element, "a thinlens sensor needs an aperture_radius (Mitsuba has no default for it)");
+            float aperture = plugin.Float("aperture_radius", 0), focus = plugin.Float("focus_distance", farClip);
+            if (!(aperture >= 0) || !float.IsFinite(aperture))
+                throw context.Error(plugin.At("aperture_radius"), $"aperture_radius {aperture} must be a finite distance of 0 or more");
+            if (!(focus > 0) || !float.IsFinite(focus))
+                throw context.Error(plugin.At("focus_distance"), $"focus_distance {focus} must be a positive finite distance");
+            // Mitsuba warns and renders a radius of float epsilon: a pinhole's picture, which radius 0 is here.
+            if (aperture == 0) context.Warn(plugin.At("aperture_radius"), "aperture_radius 0 is a pinhole: nothing is blurred (Mitsuba too warns and renders it so)");
+            return (aperture, focus);
         }
     }
 }
