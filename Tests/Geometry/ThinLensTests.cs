@@ -16,23 +16,27 @@ public class ThinLensTests(ITestOutputHelper output)
     private static readonly Camera Pinhole = new(new Vector3(0.3f, 1.1f, 4), new Vector3(0, 1, 0), Vector3.UnitY, 40, FovAxis.X);
 
     /// <summary>
-    /// With ApertureRadius 0 every camera ray is the pinhole's, to the bit, and the stream the kernel then draws from is
-    /// where it was: the same next number. So every picture rendered before the lens keeps its bytes (the pinned hashes too).
+    /// With ApertureRadius 0 every camera ray is the pinhole's through the pixel's jittered point, to the bit, from the two
+    /// numbers the pixel's jitter draws and no more: the kernel then draws the same next number as before the lens. So every
+    /// picture rendered before the lens keeps its bytes (the pinned hashes too), whatever focus distance it is given.
     /// </summary>
     [Fact]
     public void Aperture_zero_gives_the_pinholes_rays_and_draws_no_extra_random_numbers()
     {
         var filtered = new Camera(Pinhole.Position, Pinhole.Target, Pinhole.Up, 40) { Filter = PixelFilter.Gaussian(), NearClip = 0.01f, FarClip = 100 };
-        foreach ((Camera pinhole, Camera closed) in new[] { (Pinhole, Pinhole.WithLens(0, 2.5f)), (filtered, filtered.WithLens(0, 0.7f)) })
+        foreach (Camera pinhole in new[] { Pinhole, filtered })
         {
-            CameraView a = pinhole.ForImage(24, 16), b = closed.ForImage(24, 16);
+            CameraView view = pinhole.ForImage(24, 16), closed = pinhole.WithLens(0, 0.7f).ForImage(24, 16);
             for (uint pixel = 0; pixel < 24 * 16; pixel++)
             {
-                var rngA = new Rng(5, 3, pixel);
-                var rngB = new Rng(5, 3, pixel);
-                Ray rayA = a.Generate((int)pixel % 24, (int)pixel / 24, ref rngA), rayB = b.Generate((int)pixel % 24, (int)pixel / 24, ref rngB);
-                Assert.Equal((rayA.O, rayA.D, rayA.t), (rayB.O, rayB.D, rayB.t));
-                Assert.Equal(rngA.NextUInt(), rngB.NextUInt());
+                int px = (int)pixel % 24, py = (int)pixel / 24;
+                var rng = new Rng(5, 3, pixel);
+                var jitter = rng;
+                float jx = jitter.RandomFloat(), jy = jitter.RandomFloat();
+                Ray expected = view.Generate(pinhole.Filter.Position(px, 24, jx), pinhole.Filter.Position(py, 16, jy));
+                Ray ray = closed.Generate(px, py, ref rng);
+                Assert.Equal((expected.O, expected.D, expected.t), (ray.O, ray.D, ray.t));
+                Assert.Equal(jitter.NextUInt(), rng.NextUInt());
             }
         }
         Scene scene = SceneLibrary.Load("cornell").Prepare();
