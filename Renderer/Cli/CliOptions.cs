@@ -61,6 +61,17 @@ internal static class CliOptions
             DurationText.TryParse(text, out TimeSpan duration, out string problem) ? (duration, null) : (null, problem)),
     };
 
+    /// <summary>A distance in scene units: finite, and above 0, or with <paramref name="zeroAllowed"/> 0 or more.</summary>
+    public static Option<float?> Distance(string name, string description, bool zeroAllowed) => new(name)
+    {
+        Description = description,
+        HelpName = "distance",
+        CustomParser = result => Parse<float?>(result, name, text =>
+            float.TryParse(text, NumberStyles.Float, CultureInfo.InvariantCulture, out float value) && float.IsFinite(value)
+                && (value > 0 || (zeroAllowed && value == 0))
+                ? (value, null) : (null, $"'{text}' is not a {(zeroAllowed ? "distance of 0 or more" : "positive distance")}")),
+    };
+
     private static (int?, string?) PositiveInteger(string text, int max) =>
         int.TryParse(text, NumberStyles.AllowLeadingSign, CultureInfo.InvariantCulture, out int value) && value >= 1 && value <= max
             ? (value, null)

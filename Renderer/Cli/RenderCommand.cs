@@ -4,8 +4,12 @@ using PathTracing.Scenes;
 
 namespace PathTracing.Rendering.Cli;
 
-/// <summary>How a headless render of a <see cref="RenderJob"/> runs and where it writes; null means "the scene's default".</summary>
-internal sealed record RenderRequest(int? SamplesPerPixel, TimeSpan? Time, int SamplesPerFrame, int? Threads, float Exposure, string? Out);
+/// <summary>
+/// How a headless render of a <see cref="RenderJob"/> runs and where it writes, and the lens it looks through (the camera's
+/// aperture radius and focus distance); null means "the scene's default".
+/// </summary>
+internal sealed record RenderRequest(int? SamplesPerPixel, TimeSpan? Time, int SamplesPerFrame, int? Threads, float Exposure, string? Out,
+    float? ApertureRadius = null, float? FocusDistance = null);
 
 /// <summary>
 /// <c>render</c>: renders a scene headless, progressively, and writes the average as a PNG (tone mapped)
@@ -33,6 +37,10 @@ internal static class RenderCommand
                 float.TryParse(text, NumberStyles.Float, CultureInfo.InvariantCulture, out float value) && value > 0 && float.IsFinite(value)
                     ? (value, null) : (0f, $"'{text}' is not a positive number")),
         };
+        Option<float?> aperture = CliOptions.Distance("--aperture",
+            "the lens's radius in scene units, for depth of field (0: a pinhole, everything sharp) [default: the scene's]", zeroAllowed: true);
+        Option<float?> focus = CliOptions.Distance("--focus-distance",
+            "how far in front of the lens, along the view, the picture is sharp [default: the scene's, else the distance to the camera's target]", zeroAllowed: false);
         Option<string?> output = new("--out", "-o")
         {
             Description = "the image to write: .png (tone mapped 8-bit sRGB) or .pfm (linear float) [default: <scene>-<kernel>.png]",
@@ -40,12 +48,12 @@ internal static class RenderCommand
         };
         var command = new Command("render", "render a scene headless and write a PNG or PFM")
         {
-            scene, kernel, spp, time, size, seed, threads, spf, exposure, output,
+            scene, kernel, spp, time, size, seed, threads, spf, exposure, aperture, focus, output,
         };
         command.SetAction(result => Cli.Guard(context, () => Execute(context,
             result.GetValue(scene) ?? SceneLibrary.DefaultName, result.GetValue(kernel), result.GetValue(size), result.GetValue(seed),
             new RenderRequest(result.GetValue(spp), result.GetValue(time), result.GetValue(spf) ?? 1, result.GetValue(threads),
-                result.GetValue(exposure), result.GetValue(output)))));
+                result.GetValue(exposure), result.GetValue(output), result.GetValue(aperture), result.GetValue(focus)))));
         return command;
     }
 
@@ -54,6 +62,7 @@ internal static class RenderCommand
     {
         if (request.Out is not null) OutputFile.FormatOf(request.Out);
         RenderJob job = SceneSetup.Resolve(sceneName, kernelName, requestedSize, seed, context.Error);
+        SceneSetup.SetLens(job.Scene, request.ApertureRadius, request.FocusDistance, context.Error);
         return Render(context, job, requestedSize, request);
     }
 

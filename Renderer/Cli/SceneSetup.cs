@@ -56,6 +56,19 @@ internal static class SceneSetup
         }
     }
 
+    /// <summary>
+    /// Gives the scene's camera the lens asked for (<c>--aperture</c>, <c>--focus-distance</c>), keeping what is not given;
+    /// a focus distance for a pinhole, which nothing would show, gets a warning.
+    /// </summary>
+    public static void SetLens(Scene scene, float? apertureRadius, float? focusDistance, TextWriter warnings)
+    {
+        if (apertureRadius is null && focusDistance is null) return;
+        Camera camera = scene.Camera;
+        scene.Camera = camera.WithLens(apertureRadius ?? camera.ApertureRadius, focusDistance ?? camera.FocusDistance);
+        if (scene.Camera.ApertureRadius == 0 && focusDistance is not null)
+            warnings.WriteLine("warning: --focus-distance does nothing through a pinhole: give --aperture too for depth of field");
+    }
+
     /// <summary>The registered name of the kernel to use: <paramref name="requested"/>, else the scene's (<see cref="RenderJob.KernelFor"/>).</summary>
     private static string KernelName(Scene scene, string? requested)
     {

@@ -20,6 +20,11 @@ public sealed class ExitCodeTests
     [InlineData("--spf", "1.5")]
     [InlineData("--exposure", "-1")]
     [InlineData("--seed", "-1")]
+    [InlineData("--aperture", "-0.1")]
+    [InlineData("--aperture", "NaN")]
+    [InlineData("--focus-distance", "0")]
+    [InlineData("--focus-distance", "far")]
+    [InlineData("--focus-distance", "Infinity")]
     public void A_bad_value_exits_2_and_names_the_option_and_the_value(string option, string value)
     {
         using var folder = new TemporaryFolder();

@@ -42,6 +42,27 @@ public sealed partial class RenderCommandTests
         Assert.Equal(File.ReadAllBytes(folder.File("1.pfm")), File.ReadAllBytes(folder.File("4.pfm")));
     }
 
+    /// <summary>
+    /// --aperture and --focus-distance give the scene's camera a lens: 0 is the pinhole, the same bytes as without; a lens
+    /// blurs what the focus leaves out, so the picture changes; a focus for a pinhole is said to do nothing.
+    /// </summary>
+    [Fact]
+    public void Aperture_and_focus_distance_give_the_camera_a_lens_and_zero_is_the_pinhole()
+    {
+        using var folder = new TemporaryFolder();
+        string[] common = ["render", "--scene", "cornell", "--kernel", "method2", "--spp", "2", "--size", "16x16"];
+        Assert.Equal(0, CliRun.Of([.. common, "--out", folder.File("pinhole.pfm")]).ExitCode);
+        Assert.Equal(0, CliRun.Of([.. common, "--aperture", "0", "--out", folder.File("zero.pfm")]).ExitCode);
+        CliRun lens = CliRun.Of([.. common, "--aperture", "0.2", "--focus-distance", "2.5", "--out", folder.File("lens.pfm")]);
+        Assert.True(lens.ExitCode == 0, lens.ToString());
+        Assert.Equal(File.ReadAllBytes(folder.File("pinhole.pfm")), File.ReadAllBytes(folder.File("zero.pfm")));
+        Assert.NotEqual(File.ReadAllBytes(folder.File("pinhole.pfm")), File.ReadAllBytes(folder.File("lens.pfm")));
+        CliRun focusOnly = CliRun.Of([.. common, "--focus-distance", "2.5", "--out", folder.File("focus.pfm")]);
+        Assert.Equal(0, focusOnly.ExitCode);
+        Assert.Contains("--focus-distance does nothing through a pinhole", focusOnly.Error);
+        Assert.Equal(File.ReadAllBytes(folder.File("pinhole.pfm")), File.ReadAllBytes(folder.File("focus.pfm")));
+    }
+
     private static double MeanGreen(string png)
     {
         using var image = SixLabors.ImageSharp.Image.Load<Rgba32>(png);
