@@ -113,7 +113,12 @@ public sealed class Camera
     private Camera Placed(Vector3 position, Vector3 target, float apertureRadius, float focusDistance) =>
         new(position, target, Up, FovDegrees, Axis)
         {
-            Filter = Filter, Mirrored = Mirrored, NearClip = NearClip, FarClip = FarClip, ApertureRadius = apertureRadius, FocusDistance = focusDistance,
+            Filter = Filter,
+            Mirrored = Mirrored,
+            NearClip = NearClip,
+            FarClip = FarClip,
+            ApertureRadius = apertureRadius,
+            FocusDistance = focusDistance,
         };
 
     /// <summary>The precomputed ray generator for an image of <paramref name="width"/> by <paramref name="height"/> pixels.</summary>

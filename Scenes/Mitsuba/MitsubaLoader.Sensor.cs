@@ -76,7 +76,12 @@ public static partial class MitsubaLoader
             {
                 scene.Camera = new Camera(position, position + forward, up, fov, axis)
                 {
-                    Filter = filter, Mirrored = mirrored, NearClip = near, FarClip = far, ApertureRadius = aperture, FocusDistance = focus,
+                    Filter = filter,
+                    Mirrored = mirrored,
+                    NearClip = near,
+                    FarClip = far,
+                    ApertureRadius = aperture,
+                    FocusDistance = focus,
                 };
             }
             catch (ArgumentException e)
