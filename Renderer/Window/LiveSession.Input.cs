@@ -34,6 +34,10 @@ public sealed partial class LiveSession
                 case Key.Right: Turn(TurnDegrees, 0); break;
                 case Key.Up: Turn(0, TurnDegrees); break;
                 case Key.Down: Turn(0, -TurnDegrees); break;
+                case Key.J: ChangeAperture(wider: false); break;
+                case Key.K: ChangeAperture(wider: true); break;
+                case Key.N: ChangeFocus(farther: false); break;
+                case Key.M: ChangeFocus(farther: true); break;
                 case Key.Space:
                     paused = !paused;
                     displayGeneration++; // the readouts say PAUSED

@@ -8,7 +8,7 @@ namespace PathTracing.Rendering.Window;
 /// thread, and the RGBA frame the window uploads. The window only forwards events and draws, so all of
 /// this is tested without a display. Its parts: the keys (LiveSession.Input.cs), the render worker
 /// (LiveSession.Worker.cs), the overlay (LiveSession.Overlay.cs, its text OverlayText.cs), the camera
-/// (CameraControl.cs), the lecture hall's projector, split screen and error plot (LectureHall.cs), P (SessionSave.cs)
+/// (CameraControl.cs) and its lens (LiveSession.Lens.cs), the lecture hall's projector, split screen and error plot (LectureHall.cs), P (SessionSave.cs)
 /// and a kernel that throws (KernelFailure.cs).
 /// </summary>
 /// <remarks>

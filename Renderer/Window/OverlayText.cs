@@ -72,7 +72,7 @@ public sealed partial class LiveSession
 
     /// <summary>The title bar: always the readouts (without a window manager's title bar, the overlay shows them).</summary>
     public string Title() =>
-        "PathTracer live: " + Stats + (ShowInfo ? "  |  " + (Probe(pointerX, pointerY) ?? "move the mouse over the image") : "");
+        "PathTracer live: " + Stats + "  " + LensReadout() + (ShowInfo ? "  |  " + (Probe(pointerX, pointerY) ?? "move the mouse over the image") : "");
 
     /// <summary>Every text of the overlay: the readouts, then the lines that stand alone (the tests check the font has them all).</summary>
     internal IEnumerable<string> OverlayLines() => OverlayItems().Concat(OverlayOwnLines());
@@ -82,6 +82,7 @@ public sealed partial class LiveSession
     {
         FrameStats current = Stats;
         foreach (string line in current.Items()) yield return line;
+        yield return LensReadout();
         if (ShowInfo) yield return Probe(pointerX, pointerY) ?? "move the mouse over the image";
     }
 

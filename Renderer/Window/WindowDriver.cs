@@ -113,6 +113,25 @@ public sealed class WindowDriver
         host.OnMouseButton(MouseButton.Left, false, toX, toY);
     }
 
+    /// <summary>
+    /// Clicks the right mouse button at (<paramref name="x"/>, <paramref name="y"/>) in window pixels and runs the loop until
+    /// the session has acted on it: through the X server with xdotool when it is there, else through the window's handlers.
+    /// </summary>
+    public void RightClick(int x, int y)
+    {
+        int before = Session.KeysHandled;
+        if (windowId is not null && Xdotool($"mousemove --window {windowId} {x} {y}") is not null)
+        {
+            RunFor(0.1);
+            Xdotool("click 3");
+            if (RunUntil(() => Session.KeysHandled > before, 5)) return;
+        }
+        MousePath = windowId is null ? "mouse handlers (xdotool unavailable)" : "mouse handlers (a click sent with xdotool did not arrive)";
+        host.OnMouseMove(x, y);
+        host.OnMouseButton(MouseButton.Right, true, x, y);
+        host.OnMouseButton(MouseButton.Right, false, x, y);
+    }
+
     /// <summary>Moves the mouse to (<paramref name="x"/>, <paramref name="y"/>) in window pixels: with xdotool when it is there, else through the window's handler.</summary>
     public void MoveMouse(int x, int y)
     {

@@ -95,9 +95,10 @@ internal sealed class WindowHost : IDisposable
     /// <summary>What the KeyPress event calls: the typed character, unless its key's KeyDown already acted.</summary>
     internal void OnKeyPress(char typed) => keys.KeyPress(typed);
 
-    /// <summary>The left button starts and ends a drag that turns the camera.</summary>
+    /// <summary>The left button starts and ends a drag that turns the camera; a right click focuses the lens there.</summary>
     internal void OnMouseButton(MouseButton button, bool pressed, int x, int y)
     {
+        if (button == MouseButton.Right && pressed) session.FocusAtWindowPoint(x, y);
         if (button != MouseButton.Left) return;
         if (pressed) look.Press(x, y, window.ClientSize.Width, window.ClientSize.Height);
         else look.Release();
