@@ -71,6 +71,7 @@ public static partial class MitsubaLoader
             float near = plugin.Float("near_clip", 1e-2f), far = plugin.Float("far_clip", 1e4f);
             if (!(near > 0) || !float.IsFinite(near)) throw context.Error(plugin.At("near_clip"), $"near_clip {near} must be a positive distance");
             if (!(far > near)) throw context.Error(plugin.At(plugin.Has("far_clip") ? "far_clip" : "near_clip"), $"near_clip {near} must be less than far_clip {far}");
+            // A perspective sensor is a pinhole: its focus, which nothing shows, is the camera's own (1, the distance to its target).
             (float aperture, float focus) = plugin.Type == "thinlens" ? Lens(plugin, far) : (0f, 1f);
             try
             {
