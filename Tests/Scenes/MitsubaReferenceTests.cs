@@ -111,7 +111,7 @@ public sealed class MitsubaReferenceTests(ITestOutputHelper output)
 
     /// <summary>
     /// The check scenes: parts of the format the shared scenes leave out (a vertical field of view, one from a focal
-    /// length, one along the smaller side, clipping planes, a mirrored camera, the default Gaussian filter and the tent,
+    /// length, one along the smaller side, clipping planes, a mirrored camera, a thin lens in and out of focus, the default Gaussian filter and the tent,
     /// transforms in document order, a matrix, disks, quads with file normals and negative indices, computed smooth
     /// normals, a two-sided bsdf with another back, a referenced emitter, flip_normals, a spectrum, named media, a shape
     /// without a bsdf, max_depth, hide_emitters, a lookat without up, a dome and a disk light, lights that are smooth OBJ
@@ -145,6 +145,10 @@ public sealed class MitsubaReferenceTests(ITestOutputHelper output)
     [InlineData("check-sky.xml", "pathtracer", "pathtracer.nee-nomis", 256, 32768)]
     [InlineData("check-lights.xml", "method2", "method2", 256, 65536)]
     [InlineData("check-lights.xml", "method2", "method1", 512, 65536)]
+    [InlineData("check-thinlens-focused.xml", "method2", "method2", 256, 32768)]
+    [InlineData("check-thinlens-focused.xml", "method2", "method1", 512, 32768)]
+    [InlineData("check-thinlens-defocused.xml", "method2", "method2", 256, 32768)]
+    [InlineData("check-thinlens-defocused.xml", "method2", "method1", 512, 32768)]
     public void Check_scene_matches_Mitsuba(string file, string integratorKernel, string kernel, int spp, int referenceSpp)
     {
         Scene scene = SceneFiles.Load(Path.Combine("checks", file));
