@@ -16,8 +16,13 @@ namespace PathTracing.Rendering;
 /// <param name="Seed">The seed of every random stream.</param>
 public sealed record RenderJob(string SceneArgument, Scene Scene, string Kernel, int Width, int Height, uint Seed)
 {
-    /// <summary>The kernel a scene renders with when none is named: the scene's own (a scene file's integrator), else the registry's default.</summary>
-    public static string DefaultKernel(Scene scene) => scene.DefaultKernel ?? KernelRegistry.DefaultName;
+    /// <summary>
+    /// The kernel a scene renders with when none is named: the scene's own (a scene file's integrator), else the registry's
+    /// default; the default too when the scene's own is not in this build (the student edition, which has no `pathtracer.nee`
+    /// for the `glossy` and `motion` scenes, renders them with the students' path tracer).
+    /// </summary>
+    public static string DefaultKernel(Scene scene) =>
+        scene.DefaultKernel is { } own && KernelRegistry.Contains(own) ? own : KernelRegistry.DefaultName;
 
     /// <summary>
     /// The registered name of the kernel <paramref name="requested"/>, or with null of the scene's <see cref="DefaultKernel"/>;

@@ -68,6 +68,8 @@ public sealed class RenderJobTests
     {
         Assert.Equal("method2", RenderJob.DefaultKernel(new Scene("its own") { DefaultKernel = "method2" }));
         Assert.Equal(KernelRegistry.DefaultName, RenderJob.DefaultKernel(new Scene("none of its own")));
+        // a kernel this build does not have (the student edition has no pathtracer.nee): the registry's default
+        Assert.Equal(KernelRegistry.DefaultName, RenderJob.DefaultKernel(new Scene("another edition's") { DefaultKernel = "pathtracer.not-here" }));
         Assert.Equal("method1", RenderJob.KernelFor(new Scene("named") { DefaultKernel = "method2" }, "METHOD1"));
     }
 
@@ -98,7 +100,7 @@ public sealed class RenderJobTests
         string[] writing = Directory.EnumerateFiles(renderer, "*.cs", SearchOption.AllDirectories)
             .Select(f => Path.GetRelativePath(renderer, f))
             .Where(f => f.Split(Path.DirectorySeparatorChar)[0] is not ("bin" or "obj"))
-            .Where(f => File.ReadAllText(Path.Combine(renderer, f)).Contains("DefaultKernel ??", StringComparison.Ordinal))
+            .Where(f => File.ReadAllText(Path.Combine(renderer, f)).Contains(": KernelRegistry.DefaultName", StringComparison.Ordinal))
             .ToArray();
         Assert.Equal(["RenderJob.cs"], writing);
     }
