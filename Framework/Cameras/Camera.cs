@@ -220,6 +220,8 @@ public readonly struct CameraView
     public Ray Generate(int px, int py, ref Rng rng)
     {
         float jx = rng.RandomFloat(), jy = rng.RandomFloat();
+        // The box and the pinhole, the commonest camera, first (SPEEDTRIX: one test per sample, docs/PERFORMANCE.md)
+        if (filter is null && apertureRadius == 0) return Generate(px + jx, py + jy);
         // No filter is the box (also for a default CameraView, which no camera made).
         float x = filter is null ? px + jx : filter.Position(px, Width, jx);
         float y = filter is null ? py + jy : filter.Position(py, Height, jy);
