@@ -31,13 +31,7 @@ public static partial class MitsubaLoader
                     break;
                 case "conductor":
                     plugin.CheckChildren();
-                    string preset = plugin.String("material") ?? "none";
-                    if (preset != "none")
-                        throw context.Error(element, $"conductor material \"{MitsubaContext.Shorten(preset)}\" is not supported; only \"none\" (a perfect mirror tinted by specular_reflectance)");
-                    // A complex index of refraction makes a Fresnel conductor, not the perfect mirror drawn here: refused, not warned about.
-                    foreach (string part in (string[])["eta", "k"])
-                        if (plugin.Has(part))
-                            throw context.Error(plugin.At(part), $"a conductor's {part} is not supported (a Fresnel conductor); material \"none\" with specular_reflectance gives a tinted mirror");
+                    RefuseFresnelConductor(plugin, element, "a perfect mirror", "a tinted mirror");
                     material = new Material { albedo = plugin.Color("specular_reflectance", Vector3.One), Reflectivity = 1, TwoSided = false, Name = name };
                     break;
                 case "roughconductor":
@@ -98,12 +92,7 @@ public static partial class MitsubaLoader
             if (distribution != "ggx")
                 throw context.Error(plugin.Has("distribution") ? plugin.At("distribution") : element,
                     $"roughconductor distribution \"{MitsubaContext.Shorten(distribution)}\"{(plugin.Has("distribution") ? "" : " (Mitsuba's default)")} is not supported; only \"ggx\": add <string name=\"distribution\" value=\"ggx\"/>");
-            string preset = plugin.String("material") ?? "none";
-            if (preset != "none")
-                throw context.Error(element, $"roughconductor material \"{MitsubaContext.Shorten(preset)}\" is not supported; only \"none\" (a rough metal tinted by specular_reflectance)");
-            foreach (string part in (string[])["eta", "k"])
-                if (plugin.Has(part))
-                    throw context.Error(plugin.At(part), $"a roughconductor's {part} is not supported (a Fresnel conductor); material \"none\" with specular_reflectance gives a tinted rough metal");
+            RefuseFresnelConductor(plugin, element, "a rough metal", "a tinted rough metal");
             float alpha = plugin.Float("alpha", 0.1f);
             if (plugin.Has("alpha_u") || plugin.Has("alpha_v"))
             {
@@ -119,6 +108,20 @@ public static partial class MitsubaLoader
             // one-sided, as Mitsuba's roughconductor: black from behind unless wrapped in a twosided
             Material glossy = PathTracing.Material.Glossy(plugin.Color("specular_reflectance", Vector3.One), alpha, name);
             return glossy.With(twoSided: false);
+        }
+
+        /// <summary>
+        /// A conductor's or roughconductor's Fresnel terms, which are refused, not warned about: a named metal or a complex index of
+        /// refraction (eta, k) makes a Fresnel conductor, not the <paramref name="drawn"/> tinted by specular_reflectance drawn here.
+        /// </summary>
+        private void RefuseFresnelConductor(MitsubaPlugin plugin, XElement element, string drawn, string tinted)
+        {
+            string preset = plugin.String("material") ?? "none";
+            if (preset != "none")
+                throw context.Error(element, $"{plugin.Type} material \"{MitsubaContext.Shorten(preset)}\" is not supported; only \"none\" ({drawn} tinted by specular_reflectance)");
+            foreach (string part in (string[])["eta", "k"])
+                if (plugin.Has(part))
+                    throw context.Error(plugin.At(part), $"a {plugin.Type}'s {part} is not supported (a Fresnel conductor); material \"none\" with specular_reflectance gives {tinted}");
         }
 
         /// <summary>An index of refraction: a number, or one of the names Mitsuba knows for common media.</summary>
