@@ -33,7 +33,8 @@ internal readonly struct SceneGeometry
         {
             if (objects[i].Shape is not Moving shape) continue;
             int only = i;
-            parts.Add(new MovingGeometry(new SceneGeometry(objects, j => j == only ? shape.Shape : null), shape.Velocity, i));
+            // the Moving itself, whose AppendTo checks its velocity and what it moves before it appends the shape at rest
+            parts.Add(new MovingGeometry(new SceneGeometry(objects, j => j == only ? shape : null), shape.Velocity, i));
         }
         moving = parts.ToArray();
     }

@@ -83,9 +83,18 @@ public class MovingShapeTests
         var light = new Scene("moving light");
         light.Add(new Moving(new Sphere(Vector3.Zero, 1), Vector3.UnitX), Material.Light(Vector3.One), "lamp");
         Assert.Contains("'lamp' is a light that moves", Assert.Throws<InvalidOperationException>(() => light.Prepare()).Message);
-        Assert.Contains("an infinite plane cannot move", Assert.Throws<ArgumentException>(() => new Moving(new Plane(Vector3.UnitY, 0), Vector3.UnitX).Validate()).Message);
-        Assert.Contains("inside another", Assert.Throws<ArgumentException>(() => new Moving(new Moving(new Sphere(Vector3.Zero, 1), Vector3.UnitX), Vector3.UnitX).Validate()).Message);
+        // each refused where a scene is prepared, as a C# scene meets it, not only by Validate
+        Assert.Contains("an infinite plane cannot move", Refused(new Moving(new Plane(Vector3.UnitY, 0), Vector3.UnitX)).Message);
+        Assert.Contains("inside another", Refused(new Moving(new Moving(new Sphere(Vector3.Zero, 1), Vector3.UnitX), Vector3.UnitX)).Message);
+        Assert.Contains("velocity", Refused(new Moving(new Sphere(Vector3.Zero, 1), new Vector3(float.NaN, 0, 0))).Message);
         Assert.Contains("velocity", Assert.Throws<ArgumentException>(() => new Moving(new Sphere(Vector3.Zero, 1), new Vector3(float.NaN, 0, 0)).Validate()).Message);
+    }
+
+    private static Exception Refused(Shape shape)
+    {
+        var scene = new Scene("refused");
+        scene.Add(shape, Material.Diffuse(Vector3.One), "it");
+        return Assert.ThrowsAny<Exception>(() => scene.Prepare());
     }
 
     [Fact]
