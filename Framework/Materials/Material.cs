@@ -131,6 +131,8 @@ public sealed class Material
             throw new ArgumentException($"material '{Name}': reflectivity {Reflectivity} and refractivity {Refractivity} must be probabilities adding up to at most 1");
         if (!(Roughness >= 0) || !float.IsFinite(Roughness))
             throw new ArgumentException($"material '{Name}': roughness {Roughness} must be finite and not negative");
+        if (Roughness > 0 && Roughness < Ggx.MinAlpha)
+            throw new ArgumentException($"material '{Name}': roughness {Roughness} is below {Ggx.MinAlpha}, where the GGX peak overflows a float (Material.Glossy keeps it there)");
         if (Roughness > 0 && Reflectivity < 1)
             throw new ArgumentException($"material '{Name}': a rough (glossy) material must be all mirror (reflectivity 1, not {Reflectivity}); mixes with diffuse or glass are not supported");
         if (!(Ior > 0) || !float.IsFinite(Ior))

@@ -52,7 +52,9 @@ public sealed partial class LiveSession
         lock (gate)
         {
             if (x < 0 || y < 0 || x >= width || y >= height) return false;
+            // at the instant the shutter opens, as the I probe sees the scene
             Ray ray = camera.ForImage(width, height).Generate(x + 0.5f, y + 0.5f);
+            ray.Time = camera.Shutter.Open;
             Scene.Intersect(ref ray);
             float along = ray.Hit ? Vector3.Dot(ray.I - camera.Position, camera.Forward) : 0;
             focused = along > 0 && float.IsFinite(along);

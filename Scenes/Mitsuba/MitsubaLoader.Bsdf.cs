@@ -102,8 +102,10 @@ public static partial class MitsubaLoader
                     throw context.Error(plugin.At(plugin.Has("alpha_v") ? "alpha_v" : "alpha_u"), $"an anisotropic roughconductor (alpha_u {u}, alpha_v {v}) is not supported; give one alpha");
                 alpha = u;
             }
-            if (!(alpha > 0) || !float.IsFinite(alpha))
-                throw context.Error(plugin.Has("alpha") ? plugin.At("alpha") : element, $"roughconductor alpha {alpha} must be a positive number");
+            if (!(alpha >= 0) || !float.IsFinite(alpha))
+                throw context.Error(plugin.Has("alpha") ? plugin.At("alpha") : element, $"roughconductor alpha {alpha} must be a finite number, 0 or more");
+            // Mitsuba keeps alpha at least 1e-4, so that 0 is a nearly perfect mirror drawn as a rough metal
+            alpha = MathF.Max(alpha, Ggx.MinAlpha);
             plugin.Boolean("sample_visible", true);
             // one-sided, as Mitsuba's roughconductor: black from behind unless wrapped in a twosided
             Material glossy = PathTracing.Material.Glossy(plugin.Color("specular_reflectance", Vector3.One), alpha, name);

@@ -86,7 +86,8 @@ public sealed partial class MitsubaLoaderTests
         Fails("""
             <shape type="sphere"><bsdf type="roughconductor"><string name="distribution" value="ggx"/>
               <float name="alpha" value="-0.5"/></bsdf></shape>
-            """, 3, "alpha -0.5 must be a positive number");
+            """, 3, "alpha -0.5 must be a finite number, 0 or more");
+        Assert.Equal(Ggx.MinAlpha, Only(Load("""<shape type="sphere"><bsdf type="roughconductor"><string name="distribution" value="ggx"/><float name="alpha" value="0"/></bsdf></shape>""")).Material.Roughness);
         Fails("""
             <shape type="sphere"><bsdf type="roughconductor"><string name="distribution" value="ggx"/>
               <rgb name="eta" value="0.2, 0.9, 1.1"/></bsdf></shape>
@@ -99,6 +100,7 @@ public sealed partial class MitsubaLoaderTests
     {
         Assert.Throws<ArgumentException>(() => new Material { albedo = Vector3.One, Reflectivity = 0.5f, Roughness = 0.2f }.Validate());
         Assert.Throws<ArgumentException>(() => Material.Glossy(Vector3.One, float.NaN).Validate());
+        Assert.Throws<ArgumentException>(() => new Material { albedo = Vector3.One, Reflectivity = 1, Roughness = 1e-30f }.Validate());
         Material.Glossy(Vector3.One, 0.2f).Validate();
         // alpha 0 is a mirror, and a tiny alpha is kept at Mitsuba's 1e-4
         Assert.True(Material.Glossy(Vector3.One, 0).isMirror);
