@@ -13,7 +13,7 @@ public class StudentMirrorPathTracer(Scene scene) : Kernel(scene)
 {
     /// <summary>
     /// Slide 37's <c>Sample(ray)</c>. Start from your Exercise 4 code. <c>material.Reflectivity</c> is
-    /// the probability that a hit reflects as a mirror (1 for <c>material.isMirror</c>), <c>material.albedo</c>
+    /// the probability that a hit reflects as a mirror (1 for <c>material.isMirror</c>; a rough metal's <c>Lobe.Glossy</c> is not this exercise's), <c>material.albedo</c>
     /// the mirror's tint, <see cref="RTTools.Reflect"/> the mirror direction.
     /// </summary>
     public override Vector3 Sample(Ray ray, ref Rng rng)

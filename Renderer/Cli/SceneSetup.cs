@@ -64,7 +64,9 @@ internal static class SceneSetup
     {
         if (apertureRadius is null && focusDistance is null) return;
         Camera camera = scene.Camera;
-        scene.Camera = camera.WithLens(apertureRadius ?? camera.ApertureRadius, focusDistance ?? camera.FocusDistance);
+        // a lens opened on a pinhole without a distance focuses on what the middle of the picture shows
+        float focus = focusDistance ?? (camera.ApertureRadius == 0 && apertureRadius > 0 ? Autofocus.AtCentre(scene, camera) : null) ?? camera.FocusDistance;
+        scene.Camera = camera.WithLens(apertureRadius ?? camera.ApertureRadius, focus);
         if (scene.Camera.ApertureRadius == 0 && focusDistance is not null)
             warnings.WriteLine("warning: --focus-distance does nothing through a pinhole: give --aperture too for depth of field");
     }

@@ -16,14 +16,18 @@ public sealed partial class LiveSession
     public static readonly float FocusStep = MathF.Pow(2, 0.25f);
 
     /// <summary>
-    /// The radius K opens a pinhole to, and below which J closes it: a two-hundredth of the distance to the point looked at,
+    /// The radius K opens a pinhole to, and below which J closes it: a two-hundredth of the distance the lens focuses at,
     /// which suits any scene's scale (a slight blur; a few presses more make it plain).
     /// </summary>
-    internal static float SmallestAperture(Camera camera) => MathF.Max(1e-6f, 0.005f * (camera.Target - camera.Position).Length());
+    internal static float SmallestAperture(Camera camera) => MathF.Max(1e-6f, 0.005f * camera.FocusDistance);
 
-    /// <summary>K (<paramref name="wider"/>) or J: the aperture a stop larger or smaller; J from the smallest closes it to a pinhole.</summary>
+    /// <summary>
+    /// K (<paramref name="wider"/>) or J: the aperture a stop larger or smaller; J from the smallest closes it to a pinhole. K on a
+    /// pinhole first focuses on what the middle of the picture shows (<see cref="Autofocus"/>), where something is there.
+    /// </summary>
     private void ChangeAperture(bool wider)
     {
+        if (wider && camera.ApertureRadius == 0 && Autofocus.AtCentre(Scene, camera) is float centre) camera = camera.WithLens(0, centre);
         float smallest = SmallestAperture(camera), radius = camera.ApertureRadius;
         if (wider) radius = radius == 0 ? smallest : MathF.Min(radius * ApertureStep, 1000 * smallest);
         else radius = radius / ApertureStep < smallest * 0.99f ? 0 : radius / ApertureStep;

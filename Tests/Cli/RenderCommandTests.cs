@@ -63,6 +63,26 @@ public sealed partial class RenderCommandTests
         Assert.Equal(File.ReadAllBytes(folder.File("pinhole.pfm")), File.ReadAllBytes(folder.File("focus.pfm")));
     }
 
+    /// <summary>
+    /// A scene file's perspective sensor keeps no distance to a target (its focus is 1, whatever the scene's scale), so a lens
+    /// given by --aperture alone focuses on what the middle of the picture shows; a --focus-distance given wins.
+    /// </summary>
+    [Fact]
+    public void An_aperture_alone_on_a_pinhole_focuses_on_the_middle_of_the_picture()
+    {
+        Scene scene = PathTracing.Tests.Scenes.SceneFiles.Load(Path.Combine("checks", "check-direct.xml")).Prepare();
+        Assert.Equal(1f, scene.Camera.FocusDistance);
+        float centre = Autofocus.AtCentre(scene, scene.Camera)!.Value;
+        Assert.InRange(centre, 1.5f, 1000);
+        SceneSetup.SetLens(scene, 0.1f, null, TextWriter.Null);
+        Assert.Equal((0.1f, centre), (scene.Camera.ApertureRadius, scene.Camera.FocusDistance));
+        SceneSetup.SetLens(scene, 0.2f, 7, TextWriter.Null);
+        Assert.Equal((0.2f, 7f), (scene.Camera.ApertureRadius, scene.Camera.FocusDistance));
+        // a lens already open keeps its focus when only its radius changes
+        SceneSetup.SetLens(scene, 0.3f, null, TextWriter.Null);
+        Assert.Equal(7f, scene.Camera.FocusDistance);
+    }
+
     private static double MeanGreen(string png)
     {
         using var image = SixLabors.ImageSharp.Image.Load<Rgba32>(png);

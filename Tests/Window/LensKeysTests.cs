@@ -28,17 +28,20 @@ public sealed class LensKeysTests : IDisposable
     {
         using var session = Session();
         Camera start = session.Camera;
-        float smallest = 0.005f * (start.Target - start.Position).Length();
         Assert.Equal(0f, start.ApertureRadius);
         Steps(session, 2);
         Assert.True(session.HandleKey(Key.K));
+        // K on a pinhole focuses on what the middle of the picture shows, and opens to a two-hundredth of that distance
+        float focus = session.Camera.FocusDistance, smallest = 0.005f * focus;
+        Assert.Equal(Autofocus.AtCentre(session.Scene, start)!.Value, focus);
+        Assert.NotEqual(start.FocusDistance, focus);
         Assert.Equal(smallest, session.Camera.ApertureRadius, 6);
         session.Step();
         Assert.Equal(1, session.LeftAccumulator.SamplesPerPixel);
         session.HandleKey(Key.K);
         session.HandleKey(Key.K);
         Assert.Equal(2 * smallest, session.Camera.ApertureRadius, 5);
-        Assert.Equal((start.Position, start.Target, start.FocusDistance), (session.Camera.Position, session.Camera.Target, session.Camera.FocusDistance));
+        Assert.Equal((start.Position, start.Target, focus), (session.Camera.Position, session.Camera.Target, session.Camera.FocusDistance));
         Steps(session, 2);
         Assert.True(session.HandleKey(Key.J));
         Assert.Equal(MathF.Sqrt(2) * smallest, session.Camera.ApertureRadius, 5);
@@ -61,8 +64,8 @@ public sealed class LensKeysTests : IDisposable
     public void N_and_M_move_the_focus_nearer_and_farther_and_the_frames_after_are_that_lens_s_own_render()
     {
         using var session = Session();
-        float focus = session.Camera.FocusDistance;
         session.HandleKey(Key.K);
+        float focus = session.Camera.FocusDistance;
         Steps(session, 2);
         Assert.True(session.HandleKey(Key.M));
         Assert.Equal(focus * LiveSession.FocusStep, session.Camera.FocusDistance, 4);
@@ -136,7 +139,7 @@ public sealed class LensKeysTests : IDisposable
         float focus = session.Camera.FocusDistance;
         Assert.Contains(session.OverlayLines(), line => line == FormattableString.Invariant($"pinhole (focus {focus:0.###})"));
         session.HandleKey(Key.K);
-        string readout = FormattableString.Invariant($"aperture {session.Camera.ApertureRadius:0.####} focus {focus:0.###}");
+        string readout = FormattableString.Invariant($"aperture {session.Camera.ApertureRadius:0.####} focus {session.Camera.FocusDistance:0.###}");
         Assert.Contains(session.OverlayLines(), line => line == readout);
         Assert.Contains(readout, session.Title());
         string[] keys = [.. KeyHelp.Keys.Select(k => k.Keys)];

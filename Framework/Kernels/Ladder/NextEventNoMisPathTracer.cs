@@ -7,9 +7,10 @@ namespace PathTracing.Kernels;
 /// The ladder's third step: <see cref="RoulettePathTracer"/> with one change: next event estimation. At each diffuse vertex
 /// a shadow ray to a random point on a light (Method 2, slide 22) adds the light that comes straight from it, before the
 /// path bounces on; the bounce then no longer counts a light it happens to find, or that light would be counted twice.
-/// Only after the camera, a mirror or glass does a light found by the path count, since light sampling cannot pick those
-/// directions; the environment, which it does not sample, always counts. A rough metal is treated as a mirror here: a light
-/// sample there would miss a sharp highlight as often as it found it, and only MIS (the next step) can weigh the two.
+/// Only after the camera, a mirror, glass or a rough metal does a light found by the path count, since light sampling cannot
+/// pick the first three's directions; the environment, which it does not sample, always counts. Without MIS one strategy must
+/// own each vertex's light, and on a rough metal, whose lobe can be as sharp as a mirror's, the bounce is the safe one; the
+/// next step (MIS) weighs the two there too.
 /// </summary>
 /// <remarks>
 /// Light sampling is best for small lights and poor for large, close ones, whose direct light it gets by points at

@@ -12,7 +12,7 @@ namespace PathTracing.Kernels;
 /// </summary>
 /// <remarks>
 /// A light is found two ways. Light sampling picks a point with density p_light (<see cref="Scene.LightPdf(in Ray)"/>, per unit
-/// solid angle); the bounce reaches a light with density p_bsdf = cos_i / pi. Each estimate is weighed by the power
+/// solid angle); the bounce reaches a light with density p_bsdf = cos_i / pi (on a rough metal, its lobe's: <see cref="GlossyReflection.Pdf"/>). Each estimate is weighed by the power
 /// heuristic, w = p^2 / (p_light^2 + p_bsdf^2), so the two weights of any one path add up to one and the sum is unbiased:
 /// light sampling wins for small, distant lights, the bounce for large, close ones. A light seen by the camera or after a
 /// mirror or glass, which light sampling cannot find, counts in full; so does the environment, which it does not sample.
@@ -86,16 +86,12 @@ public class NextEventPathTracer(Scene scene) : Kernel(scene)
     private Vector3 LightSampled(in Ray ray, Material material, ref Rng rng)
     {
         if (!NextEventEstimation.VisibleLight(Scene, ray, ref rng, out LightSample light, out float lightPdf)) return BLACK;
-        if (material.IsGlossy)
-        {
-            float glossyPdf = GlossyReflection.Pdf(ray.N, -ray.D, light.L, material.Roughness);
-            return material.BRDF(ray, light.L) * light.lightColor * (light.cos_i / lightPdf * Weight(lightPdf, glossyPdf));
-        }
-        float bsdfPdf = CosineWeightedPdf(light.cos_i);
-        return material.diffuse * INVPI * light.lightColor * (light.cos_i / lightPdf * Weight(lightPdf, bsdfPdf));
+        // the density with which the bounce would have found the same direction: the cosine's, or a rough metal's lobe
+        float bsdfPdf = material.IsGlossy ? GlossyReflection.Pdf(ray.N, -ray.D, light.L, material.Roughness) : CosineWeightedPdf(light.cos_i);
+        return material.BRDF(ray, light.L) * light.lightColor * (light.cos_i / lightPdf * Weight(lightPdf, bsdfPdf));
     }
 
-    /// <summary>The weight of a light found by a bounce of density <paramref name="bouncePdf"/> (0: not by a diffuse bounce, weight 1).</summary>
+    /// <summary>The weight of a light found by a bounce of density <paramref name="bouncePdf"/> (0: not by a diffuse or glossy bounce, weight 1).</summary>
     private float BounceWeight(float bouncePdf, float lightPdf) => bouncePdf == 0 ? 1 : Weight(bouncePdf, lightPdf);
 
     /// <summary>
