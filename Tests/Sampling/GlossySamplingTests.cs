@@ -55,6 +55,19 @@ public class GlossySamplingTests
     }
 
     [Theory]
+    [InlineData(0.1f, 0, 0.07f)]
+    [InlineData(0.1f, 60, 0.08f)]
+    public void The_test_tells_a_polished_metal_from_one_a_little_smoother(float alpha, float viewDegrees, float wrongAlpha)
+    {
+        // Its power where the lobe is narrowest: a sampler of alpha 0.07 or 0.08 against the density of 0.1.
+        Vector3 N = Vector3.UnitZ, V = ViewAt(N, viewDegrees);
+        double statistic = ChiSquare(N, V, alpha, (ref Rng rng) => GlossyReflection.Sample(N, V, wrongAlpha, ref rng, out _, out _),
+            (L) => GlossyReflection.Pdf(N, V, L, alpha), out int cells);
+        double threshold = ChiSquared.InvCDF(cells - 1, 1 - 1e-6);
+        Assert.True(statistic > threshold, $"alpha {wrongAlpha} for {alpha} at {viewDegrees} degrees: chi-square {statistic:F1} should exceed {threshold:F1}");
+    }
+
+    [Theory]
     [MemberData(nameof(Cases))]
     public void The_weight_is_Brdf_times_cosine_over_Pdf_and_the_Brdf_is_reciprocal(float alpha, float viewDegrees)
     {
