@@ -164,6 +164,42 @@ public sealed class MitsubaReferenceTests(ITestOutputHelper output)
         Check($"{file} {kernel} {spp} spp", SceneFiles.Render(scene, kernel, spp), reference, referenceSpp);
     }
 
+    /// <summary>
+    /// The slide-11 check scenes can fail: the glossy ones with every roughconductor's alpha squared once more (the mistake of a
+    /// material that squares a roughness Mitsuba's alpha already is), the thin lens through a lens of twice its radius. Each, at
+    /// the samples its row above takes, must not agree with Mitsuba's render.
+    /// </summary>
+    [Theory]
+    [InlineData("check-glossy-direct.xml", "method2", 256)]
+    [InlineData("check-glossy-path.xml", "pathtracer.nee", 256)]
+    [InlineData("check-thinlens-focused.xml", "method2", 256)]
+    [InlineData("check-thinlens-defocused.xml", "method2", 256)]
+    public void A_broken_slide_11_feature_fails_its_check_scene(string file, string kernel, int spp)
+    {
+        Scene scene;
+        if (file.StartsWith("check-glossy", StringComparison.Ordinal))
+        {
+            string text = File.ReadAllText(SceneFiles.PathOf(Path.Combine("checks", file)));
+            string squared = System.Text.RegularExpressions.Regex.Replace(text, "<float name=\"alpha\" value=\"([0-9.]+)\"/>", m =>
+                FormattableString.Invariant($"<float name=\"alpha\" value=\"{Math.Pow(double.Parse(m.Groups[1].Value, System.Globalization.CultureInfo.InvariantCulture), 2)}\"/>"));
+            Assert.NotEqual(text, squared);
+            string copy = Path.Combine(Path.GetTempPath(), $"pathtracer-{Guid.NewGuid():N}-{file}");
+            File.WriteAllText(copy, squared);
+            try { scene = PathTracing.Scenes.SceneLibrary.Load(copy); }
+            finally { File.Delete(copy); }
+        }
+        else
+        {
+            scene = SceneFiles.Load(Path.Combine("checks", file));
+            Assert.True(scene.Camera.ApertureRadius > 0);
+            scene.Camera = scene.Camera.WithLens(2 * scene.Camera.ApertureRadius, scene.Camera.FocusDistance);
+        }
+        Image reference = SceneFiles.Reference(Path.Combine("checks", Path.ChangeExtension(file, ".pfm")));
+        ComparisonResult result = ImageComparison.Compare(SceneFiles.Render(scene, kernel, spp), reference, referenceSamplesPerPixel: 32768);
+        output.WriteLine($"{file} broken, {kernel} {spp} spp: {result}");
+        Assert.False(result.Agrees, $"{file} with the feature broken still agrees with Mitsuba: {result}");
+    }
+
     private void Check(string what, Accumulator render, Image reference, int referenceSamplesPerPixel = 8192)
     {
         ComparisonResult result = ImageComparison.Compare(render, reference, referenceSamplesPerPixel: referenceSamplesPerPixel);
