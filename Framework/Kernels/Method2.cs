@@ -80,8 +80,7 @@ public class Method2(Scene scene) : DirectLightKernel(scene)
         Vector3 I = ray.I;
         Ray toSky = new Ray(I + R * EpsilonAt(I), R) { Time = ray.Time }; // the same instant (motion blur)
         if (Scene.IsOccluded(toSky)) return BLACK;
-        // on a diffuse surface the factors in the order they had before rough metals came (each picture keeps its bytes)
-        Vector3 reflected = material.IsGlossy ? 2.0f * PI * material.BRDF(ray, R) : 2.0f * PI * material.diffuse * INVPI;
-        return reflected * Scene.Environment * Vector3.Dot(R, ray.N);
+        // Method 1's estimate, for the sky: 2 pi times the BRDF, the light and the cosine
+        return 2.0f * PI * material.BRDF(ray, R) * Scene.Environment * Vector3.Dot(R, ray.N);
     }
 }
