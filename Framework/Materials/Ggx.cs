@@ -40,9 +40,13 @@ public static class Ggx
         return 2 / (1 + MathF.Sqrt(1 + tan2));
     }
 
+    /// <summary>The density of <see cref="SampleVisibleNormal"/>'s normal <paramref name="m"/> seen from <paramref name="V"/>: G1(V, m) max(0, V.m) D(m) / V.z.</summary>
+    public static float VisibleNormalPdf(Vector3 V, Vector3 m, float alpha) =>
+        V.Z <= 0 ? 0 : SmithG1(V, m, alpha) * MathF.Max(0, Vector3.Dot(V, m)) * D(m, alpha) / V.Z;
+
     /// <summary>
     /// A microfacet normal among those direction <paramref name="V"/> (above the surface) sees, with density
-    /// G1(V, m) max(0, V.m) D(m) / V.z (Heitz 2018): stretch the surface so it is the unit hemisphere's, pick a point on the
+    /// <see cref="VisibleNormalPdf"/> (Heitz 2018): stretch the surface so it is the unit hemisphere's, pick a point on the
     /// disk it shows to V, lift it onto the hemisphere, and stretch back.
     /// </summary>
     public static Vector3 SampleVisibleNormal(Vector3 V, float alpha, float u1, float u2)

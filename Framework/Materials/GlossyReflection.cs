@@ -22,13 +22,21 @@ public static class GlossyReflection
         return Ggx.D(m, alpha) * Ggx.SmithG1(v, m, alpha) * Ggx.SmithG1(l, m, alpha) / (4 * v.Z * l.Z);
     }
 
-    /// <summary>The density per unit solid angle with which <see cref="Sample"/> picks <paramref name="L"/>: G1(V) D(m) / (4 cos_V).</summary>
+    /// <summary>
+    /// The density per unit solid angle with which <see cref="Sample"/> picks <paramref name="L"/>: the visible normal's density
+    /// over 4 (V.m), the mirror direction's change of solid angle, which is G1(V) D(m) / (4 cos_V).
+    /// </summary>
     public static float Pdf(Vector3 N, Vector3 V, Vector3 L, float alpha)
     {
         Vector3 v = ToLocal(V, N), l = ToLocal(L, N);
         if (v.Z <= 0 || l.Z <= 0) return 0;
-        Vector3 m = Vector3.Normalize(v + l);
-        return Ggx.SmithG1(v, m, alpha) * Ggx.D(m, alpha) / (4 * v.Z);
+        return LocalPdf(v, Vector3.Normalize(v + l), alpha);
+    }
+
+    private static float LocalPdf(Vector3 v, Vector3 m, float alpha)
+    {
+        float vm = Vector3.Dot(v, m);
+        return vm > 0 ? Ggx.VisibleNormalPdf(v, m, alpha) / (4 * vm) : 0;
     }
 
     /// <summary>
@@ -49,7 +57,7 @@ public static class GlossyReflection
         if (l.Z > 0)
         {
             weight = Ggx.SmithG1(l, m, alpha);
-            pdf = Ggx.SmithG1(v, m, alpha) * Ggx.D(m, alpha) / (4 * v.Z);
+            pdf = LocalPdf(v, m, alpha);
         }
         return Vector3.Normalize(l.X * T + l.Y * B + l.Z * N);
     }
