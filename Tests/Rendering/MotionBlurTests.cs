@@ -34,7 +34,8 @@ public class MotionBlurTests(ITestOutputHelper output)
     /// standard errors. The scenes and kernels: on <c>motion</c>, <c>pathtracer.nee</c> (bounces and shadow rays) and
     /// <c>method2</c> (shadow rays from the camera's hit); on <see cref="SlidingUnderALamp"/>, where bounces and mirror rays
     /// decide what is seen, <c>pathtracer</c> (its shadows are found by bounces) and <c>pathtracer.nee</c> (in the mirror, and in
-    /// a rough metal in its place).
+    /// a rough metal in its place); <c>method1</c> there (its hemisphere ray finds the lamp past the box); a glass ball before
+    /// the box's path (refracted and reflected rays) with <c>pathtracer</c>; and under a sky with <c>method2</c> (its ray to the sky).
     /// </summary>
     [Theory]
     [InlineData("motion", "pathtracer.nee")]
@@ -42,6 +43,9 @@ public class MotionBlurTests(ITestOutputHelper output)
     [InlineData("sliding", "pathtracer")]
     [InlineData("sliding", "pathtracer.nee")]
     [InlineData("sliding glossy", "pathtracer.nee")]
+    [InlineData("sliding", "method1")]
+    [InlineData("sliding glass", "pathtracer")]
+    [InlineData("sliding sky", "method2")]
     public void The_blurred_picture_is_the_average_of_the_still_pictures_over_the_shutter(string scene, string kernel)
     {
         ComparisonResult result = CompareWithStills(scene, kernel, TimeDraw.PerSample);
@@ -54,10 +58,11 @@ public class MotionBlurTests(ITestOutputHelper output)
     /// both: the box's shadow, which the plain path tracer finds only by its bounces, and its image in the mirror are where the
     /// bounce and the mirror ray say the box is.
     /// </summary>
-    internal static Scene SlidingUnderALamp(bool glossy = false)
+    internal static Scene SlidingUnderALamp(bool glossy = false, bool glass = false, bool sky = false)
     {
         var scene = new Scene("sliding")
         {
+            Environment = sky ? new Vector3(0.6f, 0.7f, 0.9f) : Vector3.Zero,
             Camera = new Camera(new Vector3(0, 1.2f, 2.5f), new Vector3(0, 0.3f, 0), Vector3.UnitY, 50) { Shutter = new Shutter(0, 1) },
         };
         scene.Add(Rectangle.FromTransform(Matrix4x4.CreateScale(2, 2, 1) * Transforms.RotateX(-90)), Material.Diffuse(new Vector3(0.8f)), "floor");
@@ -65,10 +70,13 @@ public class MotionBlurTests(ITestOutputHelper output)
         scene.Add(new Moving(Box.FromCorners(new Vector3(-0.7f, 0, -0.2f), new Vector3(-0.3f, 0.4f, 0.2f)), new Vector3(1, 0, 0)),
             Material.Diffuse(new Vector3(0.7f, 0.3f, 0.2f)), "sliding box");
         scene.Add(Rectangle.FromTransform(Matrix4x4.CreateScale(1.5f, 0.8f, 1) * Transforms.Translate(0, 0.8f, -1.2f)), glossy ? Material.Glossy(new Vector3(0.9f), 0.1f) : Material.Mirror(new Vector3(0.9f)), "mirror");
+        // a glass ball before the box's path, through which the camera sees it refracted
+        if (glass) scene.Add(new Sphere(new Vector3(0, 0.3f, 0.7f), 0.3f), Material.Glass(1.5f), "glass ball");
         return scene;
     }
 
-    private static Scene Named(string scene) => scene == "motion" ? Motion.Create() : SlidingUnderALamp(glossy: scene == "sliding glossy");
+    private static Scene Named(string scene) =>
+        scene == "motion" ? Motion.Create() : SlidingUnderALamp(glossy: scene == "sliding glossy", glass: scene == "sliding glass", sky: scene == "sliding sky");
 
     /// <summary>What a broken renderer does with the time.</summary>
     public enum TimeDraw
