@@ -16,7 +16,7 @@ public class StudentPathTracer(Scene scene) : Kernel(scene)
     /// Slide 31's <c>Sample(ray)</c>. <c>Scene.Intersect(ref ray)</c> finds the hit (<c>ray.Hit</c>,
     /// <c>ray.I</c>, <c>ray.N</c>), <c>Scene.GetMaterial(ray)</c> its material, <c>Scene.Emittance(ray)</c>
     /// a light's radiance. Start new rays at <c>I + R * EpsilonAt(I)</c> (the slide's EPSILON, grown with the
-    /// coordinates, as the framework's kernels do). Recursion ends when a ray escapes or
+    /// coordinates, as the framework's kernels do; with <c>{ Time = ray.Time }</c> for a scene that moves). Recursion ends when a ray escapes or
     /// finds a light; add a depth limit (say 64) as a safety net, or Russian roulette (slide 36).
     /// </summary>
     public override Vector3 Sample(Ray ray, ref Rng rng)
