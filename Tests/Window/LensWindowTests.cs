@@ -30,14 +30,17 @@ public sealed class LensWindowTests : IDisposable
             Assert.True(driver.RunUntil(() => session.Stats.SamplesPerPixel >= 1), "no frames rendered");
             Camera start = session.Camera;
             driver.SendKey(Key.K);
-            Assert.Equal(LiveSession.SmallestAperture(start), session.Camera.ApertureRadius);
+            // K on the pinhole focuses on what the middle of the picture shows, then opens to a two-hundredth of that distance
+            Camera opened = session.Camera;
+            Assert.Equal(Autofocus.AtCentre(session.Scene, start)!.Value, opened.FocusDistance);
+            Assert.Equal(LiveSession.SmallestAperture(opened), opened.ApertureRadius);
             driver.SendKey(Key.K);
             driver.SendKey(Key.J);
-            Assert.Equal(LiveSession.SmallestAperture(start), session.Camera.ApertureRadius, 6);
+            Assert.Equal(LiveSession.SmallestAperture(opened), session.Camera.ApertureRadius, 6);
             driver.SendKey(Key.M);
-            Assert.Equal(start.FocusDistance * LiveSession.FocusStep, session.Camera.FocusDistance, 4);
+            Assert.Equal(opened.FocusDistance * LiveSession.FocusStep, session.Camera.FocusDistance, 4);
             driver.SendKey(Key.N);
-            Assert.Equal(start.FocusDistance, session.Camera.FocusDistance, 4);
+            Assert.Equal(opened.FocusDistance, session.Camera.FocusDistance, 4);
 
             // The floor at the bottom centre: the pinhole's ray through that pixel sets the focus; the camera does not turn.
             (int x, int y) = (W / 2, H - 4);
