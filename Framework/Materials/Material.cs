@@ -26,6 +26,8 @@ public sealed class Material
     /// material that is all mirror (<see cref="Reflectivity"/> 1) may be rough.
     /// </summary>
     public float Roughness { get; init; }
+    /// <summary>The microfacet distribution of a rough metal: GGX unless told Beckmann's (a scene file's default, as Mitsuba's).</summary>
+    public MicrofacetDistribution Distribution { get; init; }
     /// <summary>Index of refraction inside the dielectric relative to outside (int_ior / ext_ior).</summary>
     public float Ior { get; init; } = 1.5f;
     /// <summary>When false, the back of the surface reflects nothing (Mitsuba's one-sided BSDFs).</summary>
@@ -84,6 +86,7 @@ public sealed class Material
         Reflectivity = Reflectivity,
         Refractivity = Refractivity,
         Roughness = Roughness,
+        Distribution = Distribution,
         Ior = Ior,
         TwoSided = twoSided ?? this.TwoSided,
         Name = name ?? Name,
@@ -114,7 +117,7 @@ public sealed class Material
     [MethodImpl(MethodImplOptions.AggressiveInlining)] // SPEEDTRIX: the diffuse case inlined into Method 1 and 2 (docs/PERFORMANCE.md)
     public Vector3 BRDF(in Ray ray, Vector3 L) => Roughness > 0 ? GlossyBRDF(ray, L) : diffuse * RTTools.INVPI;
 
-    private Vector3 GlossyBRDF(in Ray ray, Vector3 L) => albedo * GlossyReflection.Brdf(ray.N, -ray.D, L, Roughness);
+    private Vector3 GlossyBRDF(in Ray ray, Vector3 L) => albedo * GlossyReflection.Brdf(ray.N, -ray.D, L, Roughness, Distribution);
 
     /// <summary>Glass (or water, diamond) of the given index of refraction (slide 38): clear, or with <paramref name="tint"/> weighting what it reflects and refracts alike.</summary>
     public static Material Glass(float ior = 1.5f, string name = "glass", Vector3? tint = null) =>

@@ -21,7 +21,7 @@ public static class Scattering
     /// </summary>
     public static Ray GlossyReflected(in Ray hit, Material material, ref Rng rng, out float weight, out float pdf)
     {
-        Vector3 I = hit.I, R = GlossyReflection.Sample(hit.N, -hit.D, material.Roughness, ref rng, out weight, out pdf);
+        Vector3 I = hit.I, R = GlossyReflection.Sample(hit.N, -hit.D, material.Roughness, ref rng, out weight, out pdf, material.Distribution);
         return new Ray(I + R * EpsilonAt(I), R) { Time = hit.Time }; // at the instant the ray arrived (motion blur)
     }
 

@@ -82,16 +82,21 @@ public static partial class MitsubaLoader
         }
 
         /// <summary>
-        /// Mitsuba's <c>roughconductor</c> as a glossy material: the GGX distribution (which the file must name: Mitsuba's default is
-        /// Beckmann's, drawn differently), an isotropic alpha (0.1 unless told), material "none" with a specular_reflectance tint.
+        /// Mitsuba's <c>roughconductor</c> as a glossy material: Beckmann's distribution (Mitsuba's default) or GGX, an isotropic
+        /// alpha (0.1 unless told), material "none" with a specular_reflectance tint.
         /// Mitsuba's <c>sample_visible</c> changes only how directions are drawn, not the image: both are read, and visible normals drawn.
         /// </summary>
         private Material RoughConductor(MitsubaPlugin plugin, XElement element, string name)
         {
+            // Mitsuba's default is Beckmann's
             string distribution = plugin.String("distribution") ?? "beckmann";
-            if (distribution != "ggx")
-                throw context.Error(plugin.Has("distribution") ? plugin.At("distribution") : element,
-                    $"roughconductor distribution \"{MitsubaContext.Shorten(distribution)}\"{(plugin.Has("distribution") ? "" : " (Mitsuba's default)")} is not supported; only \"ggx\": add <string name=\"distribution\" value=\"ggx\"/>");
+            MicrofacetDistribution microfacets = distribution switch
+            {
+                "ggx" => MicrofacetDistribution.Ggx,
+                "beckmann" => MicrofacetDistribution.Beckmann,
+                _ => throw context.Error(plugin.At("distribution"),
+                    $"roughconductor distribution \"{MitsubaContext.Shorten(distribution)}\" is not one of Mitsuba's: \"beckmann\" (its default) or \"ggx\""),
+            };
             RefuseFresnelConductor(plugin, element, "a rough metal", "a tinted rough metal");
             float alpha = plugin.Float("alpha", 0.1f);
             if (plugin.Has("alpha_u") || plugin.Has("alpha_v"))
@@ -109,7 +114,15 @@ public static partial class MitsubaLoader
             plugin.Boolean("sample_visible", true);
             // one-sided, as Mitsuba's roughconductor: black from behind unless wrapped in a twosided
             Material glossy = PathTracing.Material.Glossy(plugin.Color("specular_reflectance", Vector3.One), alpha, name);
-            return glossy.With(twoSided: false);
+            return new Material
+            {
+                albedo = glossy.albedo,
+                Reflectivity = glossy.Reflectivity,
+                Roughness = glossy.Roughness,
+                Distribution = microfacets,
+                TwoSided = false,
+                Name = name,
+            };
         }
 
         /// <summary>

@@ -29,6 +29,23 @@ public class GlossyFurnaceTests
         return cases;
     }
 
+    /// <summary>Beckmann's distribution (Mitsuba's default), drawn by all normals: the same furnace, its albedo by its own quadrature.</summary>
+    [Theory]
+    [InlineData("pathtracer", 0.3f, 10)]
+    [InlineData("pathtracer", 0.8f, 85)]
+    [InlineData("pathtracer.nee", 0.5f, 60)]
+    [InlineData("method2", 0.3f, 10)]
+    public void A_white_Beckmann_metal_under_a_uniform_sky_reflects_its_albedo(string kernelName, float alpha, float degrees)
+    {
+        double albedo = DirectionalAlbedo(alpha, degrees * Math.PI / 180, beckmann: true);
+        var metal = new Material { albedo = Vector3.One, Reflectivity = 1, Roughness = alpha, Distribution = MicrofacetDistribution.Beckmann };
+        (double mean, double standardError) = Render(kernelName, metal, degrees, kernelName == "method2" ? 2048 : 256);
+        double z = (mean - albedo) / standardError;
+        Assert.True(Math.Abs(z) < 4.5, $"{kernelName}, Beckmann alpha {alpha} at {degrees} degrees: {mean:F5} against the albedo {albedo:F5}, {z:F1} standard errors");
+        // and it is not GGX's: at alpha 0.8 and 85 degrees the two differ by far more than the noise
+        if (alpha == 0.8f) Assert.True(Math.Abs(mean - DirectionalAlbedo(alpha, degrees * Math.PI / 180)) / standardError > 10);
+    }
+
     [Theory]
     [MemberData(nameof(Cases))]
     public void A_white_rough_metal_under_a_uniform_sky_reflects_its_GGX_albedo(string kernelName, float alpha, float degrees, int spp)
@@ -74,13 +91,14 @@ public class GlossyFurnaceTests
     /// (tan^2 theta_m = alpha^2 u / (1 - u), phi = 2 pi v): the integral of BRDF * cos_L dL with dL = 4 (V.m) dm is that of
     /// D(m) cos(theta_m) * G1(V) G1(L) (V.m) / (cos_V cos(theta_m)), whose last factor is smooth and bounded.
     /// </summary>
-    private static double DirectionalAlbedo(double alpha, double theta)
+    /// <remarks>With <paramref name="beckmann"/>, Beckmann's D(m) cos(theta_m) is uniform in tan^2 theta_m = -alpha^2 ln(1 - u), and G1 Mitsuba's rational fit.</remarks>
+    private static double DirectionalAlbedo(double alpha, double theta, bool beckmann = false)
     {
         const int n = 1200;
         double vx = Math.Sin(theta), vz = Math.Cos(theta), sum = 0;
         for (int i = 0; i < n; i++)
         {
-            double u = (i + 0.5) / n, tan2 = alpha * alpha * u / (1 - u);
+            double u = (i + 0.5) / n, tan2 = beckmann ? -alpha * alpha * Math.Log(1 - u) : alpha * alpha * u / (1 - u);
             double cosM = 1 / Math.Sqrt(1 + tan2), sinM = Math.Sqrt(1 - cosM * cosM);
             for (int j = 0; j < n; j++)
             {
@@ -91,16 +109,18 @@ public class GlossyFurnaceTests
                 // L, the mirror direction of V about m
                 double lx = 2 * vm * mx - vx, ly = 2 * vm * my, lz = 2 * vm * mz - vz;
                 if (lz <= 0) continue;
-                sum += G1(vx, 0, vz, alpha) * G1(lx, ly, lz, alpha) * vm / (vz * cosM);
+                sum += G1(vx, 0, vz, alpha, beckmann) * G1(lx, ly, lz, alpha, beckmann) * vm / (vz * cosM);
             }
         }
         return sum / ((double)n * n);
     }
 
-    /// <summary>Smith's masking for GGX, 2 / (1 + sqrt(1 + alpha^2 tan^2 theta)), for a direction seeing the facet's front.</summary>
-    private static double G1(double x, double y, double z, double alpha)
+    /// <summary>Smith's masking for GGX, 2 / (1 + sqrt(1 + alpha^2 tan^2 theta)), or Beckmann's fit, for a direction seeing the facet's front.</summary>
+    private static double G1(double x, double y, double z, double alpha, bool beckmann)
     {
         double tan2 = (x * x + y * y) / (z * z);
-        return 2 / (1 + Math.Sqrt(1 + alpha * alpha * tan2));
+        if (!beckmann) return 2 / (1 + Math.Sqrt(1 + alpha * alpha * tan2));
+        double a = 1 / (alpha * Math.Sqrt(tan2));
+        return a >= 1.6 ? 1 : (3.535 * a + 2.181 * a * a) / (1 + 2.276 * a + 2.577 * a * a);
     }
 }

@@ -7,7 +7,7 @@ namespace PathTracing.Tests.Sampling;
 /// <summary>
 /// Glossy reflection's sampling (<see cref="GlossyReflection.Sample"/>, GGX visible normals) against its own density
 /// (<see cref="GlossyReflection.Pdf"/>). Directions are binned in cells of equal solid angle, equal bands of cos theta
-/// around the normal by equal sectors of phi; a cell's expected share is the density integrated over it (a 12 x 12 midpoint
+/// around the normal by equal sectors of phi; a cell's expected share is the density integrated over it (a 24 x 24 midpoint
 /// rule inside each cell, in double precision), and the directions that fall below the surface, which end the path, make one
 /// more cell whose share is what the density leaves of one. Cells expecting fewer than 5 directions are pooled, as Pearson's
 /// test needs. It fails when the statistic exceeds the chi-square quantile at 1 - 1e-6: a correct sampler fails once in a
@@ -17,29 +17,33 @@ namespace PathTracing.Tests.Sampling;
 public class GlossySamplingTests
 {
     private const int Samples = 400_000;
-    private const int CosBins = 40, PhiBins = 48, Quadrature = 12;
+    private const int CosBins = 40, PhiBins = 48, Quadrature = 24;
 
-    public static TheoryData<float, float> Cases => new()
+    public static TheoryData<float, float, MicrofacetDistribution> Cases => new()
     {
-        // alpha, the angle of the eye from the normal in degrees
-        { 0.1f, 0 },
-        { 0.1f, 60 },
-        { 0.4f, 30 },
-        { 0.4f, 80 },
-        { 0.8f, 45 },
-        { 1.0f, 89 },
+        // alpha, the angle of the eye from the normal in degrees, the distribution
+        { 0.1f, 0, MicrofacetDistribution.Ggx },
+        { 0.1f, 60, MicrofacetDistribution.Ggx },
+        { 0.4f, 30, MicrofacetDistribution.Ggx },
+        { 0.4f, 80, MicrofacetDistribution.Ggx },
+        { 0.8f, 45, MicrofacetDistribution.Ggx },
+        { 1.0f, 89, MicrofacetDistribution.Ggx },
+        { 0.1f, 0, MicrofacetDistribution.Beckmann },
+        { 0.2f, 60, MicrofacetDistribution.Beckmann },
+        { 0.5f, 80, MicrofacetDistribution.Beckmann },
+        { 1.0f, 45, MicrofacetDistribution.Beckmann },
     };
 
     [Theory]
     [MemberData(nameof(Cases))]
-    public void Sample_has_the_density_Pdf_states(float alpha, float viewDegrees)
+    public void Sample_has_the_density_Pdf_states(float alpha, float viewDegrees, MicrofacetDistribution distribution)
     {
         Vector3 N = Vector3.Normalize(new Vector3(0.3f, -0.8f, 0.52f));
         Vector3 V = ViewAt(N, viewDegrees);
-        double statistic = ChiSquare(N, V, alpha, (ref Rng rng) => GlossyReflection.Sample(N, V, alpha, ref rng, out _, out _),
-            (L) => GlossyReflection.Pdf(N, V, L, alpha), out int cells);
+        double statistic = ChiSquare(N, V, alpha, (ref Rng rng) => GlossyReflection.Sample(N, V, alpha, ref rng, out _, out _, distribution),
+            (L) => GlossyReflection.Pdf(N, V, L, alpha, distribution), out int cells);
         double threshold = ChiSquared.InvCDF(cells - 1, 1 - 1e-6);
-        Assert.True(statistic < threshold, $"alpha {alpha}, eye at {viewDegrees} degrees: chi-square {statistic:F1} over {cells} cells exceeds {threshold:F1} (p = 1e-6)");
+        Assert.True(statistic < threshold, $"{distribution} alpha {alpha}, eye at {viewDegrees} degrees: chi-square {statistic:F1} over {cells} cells exceeds {threshold:F1} (p = 1e-6)");
     }
 
     [Fact]
@@ -69,14 +73,14 @@ public class GlossySamplingTests
 
     [Theory]
     [MemberData(nameof(Cases))]
-    public void The_weight_is_Brdf_times_cosine_over_Pdf_and_the_Brdf_is_reciprocal(float alpha, float viewDegrees)
+    public void The_weight_is_Brdf_times_cosine_over_Pdf_and_the_Brdf_is_reciprocal(float alpha, float viewDegrees, MicrofacetDistribution distribution)
     {
         Vector3 N = Vector3.Normalize(new Vector3(-0.6f, 0.6f, -0.53f));
         Vector3 V = ViewAt(N, viewDegrees);
         var rng = new Rng(21UL);
         for (int i = 0; i < 2000; i++)
         {
-            Vector3 L = GlossyReflection.Sample(N, V, alpha, ref rng, out float weight, out float pdf);
+            Vector3 L = GlossyReflection.Sample(N, V, alpha, ref rng, out float weight, out float pdf, distribution);
             Assert.InRange(L.Length(), 1 - 1e-5f, 1 + 1e-5f);
             float cosL = Vector3.Dot(L, N);
             if (weight == 0)
@@ -85,11 +89,11 @@ public class GlossySamplingTests
                 Assert.True(cosL <= 1e-6f || Vector3.Dot(L + V, N) <= 0, $"weight 0 for a direction {cosL} above the surface");
                 continue;
             }
-            float brdf = GlossyReflection.Brdf(N, V, L, alpha);
+            float brdf = GlossyReflection.Brdf(N, V, L, alpha, distribution);
             // float rounding of the half vector near a sharp peak: 1e-3 relative
-            Assert.Equal(pdf, GlossyReflection.Pdf(N, V, L, alpha), 1e-3f * pdf);
+            Assert.Equal(pdf, GlossyReflection.Pdf(N, V, L, alpha, distribution), 1e-3f * pdf);
             Assert.Equal(weight, brdf * cosL / pdf, 1e-3f * weight + 1e-6f);
-            Assert.Equal(brdf, GlossyReflection.Brdf(N, L, V, alpha), 1e-3f * brdf);
+            Assert.Equal(brdf, GlossyReflection.Brdf(N, L, V, alpha, distribution), 1e-3f * brdf);
         }
     }
 

@@ -73,12 +73,15 @@ public sealed partial class MitsubaLoaderTests
         Assert.Equal(0.3f, m[2].Roughness);
         Assert.True(m[3].TwoSided);
         Assert.Equal(Lobe.Glossy, m[3].ChooseLobe(0.99f));
-        // Mitsuba's default distribution is Beckmann's, which is not drawn here: the file must say ggx.
-        Fails("""<shape type="sphere"><bsdf type="roughconductor"/></shape>""", 2, "distribution \"beckmann\" (Mitsuba's default) is not supported");
+        Assert.Equal(MicrofacetDistribution.Ggx, m[0].Distribution);
+        // Mitsuba's default distribution is Beckmann's; another name is refused with its line
+        Material plain = Only(Load("""<shape type="sphere"><bsdf type="roughconductor"/></shape>""")).Material;
+        Assert.Equal((MicrofacetDistribution.Beckmann, 0.1f, false), (plain.Distribution, plain.Roughness, plain.TwoSided));
+        Assert.Equal(MicrofacetDistribution.Beckmann, Only(Load("""<shape type="sphere"><bsdf type="roughconductor"><string name="distribution" value="beckmann"/></bsdf></shape>""")).Material.Distribution);
         Fails("""
             <shape type="sphere"><bsdf type="roughconductor">
-              <string name="distribution" value="beckmann"/></bsdf></shape>
-            """, 3, "only \"ggx\"");
+              <string name="distribution" value="phong"/></bsdf></shape>
+            """, 3, "distribution \"phong\" is not one of Mitsuba's");
         Fails("""
             <shape type="sphere"><bsdf type="roughconductor"><string name="distribution" value="ggx"/>
               <float name="alpha_u" value="0.1"/><float name="alpha_v" value="0.3"/></bsdf></shape>

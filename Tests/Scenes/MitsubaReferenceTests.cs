@@ -145,6 +145,8 @@ public sealed class MitsubaReferenceTests(ITestOutputHelper output)
     [InlineData("check-sky.xml", "pathtracer", "pathtracer.nee-nomis", 256, 32768)]
     [InlineData("check-glossy-direct.xml", "method2", "method2", 256, 32768)]
     [InlineData("check-glossy-direct.xml", "method2", "method1", 1024, 32768)]
+    [InlineData("check-glossy-beckmann.xml", "method2", "method2", 256, 32768)]
+    [InlineData("check-glossy-beckmann.xml", "method2", "method1", 1024, 32768)]
     [InlineData("check-glossy-path.xml", "pathtracer", "pathtracer", 512, 32768)]
     [InlineData("check-glossy-path.xml", "pathtracer", "pathtracer.iterative", 512, 32768)]
     [InlineData("check-glossy-path.xml", "pathtracer", "pathtracer.nee", 256, 32768)]
@@ -172,6 +174,7 @@ public sealed class MitsubaReferenceTests(ITestOutputHelper output)
     [Theory]
     [InlineData("check-glossy-direct.xml", "method2", 256)]
     [InlineData("check-glossy-path.xml", "pathtracer.nee", 256)]
+    [InlineData("check-glossy-beckmann.xml", "method2", 256)]
     [InlineData("check-thinlens-focused.xml", "method2", 256)]
     [InlineData("check-thinlens-defocused.xml", "method2", 256)]
     public void A_broken_slide_11_feature_fails_its_check_scene(string file, string kernel, int spp)

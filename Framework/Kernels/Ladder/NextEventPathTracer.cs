@@ -87,7 +87,7 @@ public class NextEventPathTracer(Scene scene) : Kernel(scene)
     {
         if (!NextEventEstimation.VisibleLight(Scene, ray, ref rng, out LightSample light, out float lightPdf)) return BLACK;
         // the density with which the bounce would have found the same direction: the cosine's, or a rough metal's lobe
-        float bsdfPdf = material.IsGlossy ? GlossyReflection.Pdf(ray.N, -ray.D, light.L, material.Roughness) : CosineWeightedPdf(light.cos_i);
+        float bsdfPdf = material.IsGlossy ? GlossyReflection.Pdf(ray.N, -ray.D, light.L, material.Roughness, material.Distribution) : CosineWeightedPdf(light.cos_i);
         return material.BRDF(ray, light.L) * light.lightColor * (light.cos_i / lightPdf * Weight(lightPdf, bsdfPdf));
     }
 
