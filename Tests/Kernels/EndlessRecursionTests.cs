@@ -84,7 +84,9 @@ public class EndlessRecursionTests
     {
         Submission endless = Submission.Reference with { Name = "endless", PathTracer = scene => new EndlessPathTracer(scene) };
         Check check = Graders.All.First(c => c.Exercise == Graders.PathTracer);
-        CheckResult result = Graders.Run(check, endless, seed: 1);
+        // A time limit far above the guard's second (the default's 10 s floor was reached once in CI, while a full parallel test
+        // run loaded both cores): what this test asks is which of the two stops the recursion, not how fast.
+        CheckResult result = Graders.Run(check, endless, seed: 1, TimeSpan.FromSeconds(120));
         Assert.Equal(CheckStatus.Failed, result.Status);
         // The guard's own words (the grader's time limit, which also speaks of paths that never end, is not what stopped it).
         Assert.Contains(nameof(InsufficientExecutionStackException), result.Message);
