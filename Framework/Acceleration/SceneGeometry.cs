@@ -34,7 +34,7 @@ internal readonly struct SceneGeometry
             if (objects[i].Shape is not Moving shape) continue;
             int only = i;
             // the Moving itself, whose AppendTo checks its velocity and what it moves before it appends the shape at rest
-            parts.Add(new MovingGeometry(new SceneGeometry(objects, j => j == only ? shape : null), shape.Velocity, i));
+            parts.Add(new MovingGeometry(new SceneGeometry(objects, j => j == only ? shape : null), shape, i));
         }
         moving = parts.ToArray();
     }
@@ -102,7 +102,7 @@ internal readonly struct SceneGeometry
     {
         foreach (MovingGeometry part in moving)
         {
-            var atRest = new Ray(ray.O - ray.Time * part.Velocity, ray.D, ray.t);
+            Ray atRest = part.AtRest(ray);
             part.Geometry.IntersectStill(ref atRest);
             if (!atRest.Hit) continue;
             (ray.t, ray.objIdx, ray.PrimIdx, ray.N, ray.BackFacing, ray.u, ray.v) = (atRest.t, atRest.objIdx, -1, atRest.N, atRest.BackFacing, atRest.u, atRest.v);
@@ -114,7 +114,7 @@ internal readonly struct SceneGeometry
     private bool IsOccludedByMoving(in Ray ray)
     {
         foreach (MovingGeometry part in moving)
-            if (part.Geometry.IsOccludedStill(new Ray(ray.O - ray.Time * part.Velocity, ray.D, ray.t))) return true;
+            if (part.Geometry.IsOccludedStill(part.AtRest(ray))) return true;
         return false;
     }
 
@@ -195,5 +195,9 @@ internal readonly struct SceneGeometry
         -(Vector3.Dot(planes[i].N, ray.O) + planes[i].d) / Vector3.Dot(planes[i].N, ray.D);
 }
 
-/// <summary>A shape that moves: its geometry at rest (time 0), its velocity, and the object it is.</summary>
-internal sealed record MovingGeometry(SceneGeometry Geometry, Vector3 Velocity, int ObjIdx);
+/// <summary>A shape that moves: its geometry at rest (time 0), the shape and its motion, and the object it is.</summary>
+internal sealed record MovingGeometry(SceneGeometry Geometry, Moving Shape, int ObjIdx)
+{
+    /// <summary>The ray moved back by as much as the shape has moved at the ray's time: it meets the shape at rest where the ray meets the moving one.</summary>
+    public Ray AtRest(in Ray ray) => new(ray.O - Shape.Offset(ray.Time), ray.D, ray.t);
+}
