@@ -114,10 +114,8 @@ public sealed class Material
     /// The BRDF for light arriving along <paramref name="L"/> that leaves towards the eye along <paramref name="ray"/>: slide 8's
     /// albedo / pi on a diffuse surface, <see cref="GlossyReflection.Brdf"/> tinted by the albedo on a rough metal.
     /// </summary>
-    [MethodImpl(MethodImplOptions.AggressiveInlining)] // SPEEDTRIX: the diffuse case inlined into Method 1 and 2 (docs/PERFORMANCE.md)
-    public Vector3 BRDF(in Ray ray, Vector3 L) => Roughness > 0 ? GlossyBRDF(ray, L) : diffuse * RTTools.INVPI;
-
-    private Vector3 GlossyBRDF(in Ray ray, Vector3 L) => albedo * GlossyReflection.Brdf(ray.N, -ray.D, L, Roughness, Distribution);
+    public Vector3 BRDF(in Ray ray, Vector3 L) =>
+        Roughness > 0 ? albedo * GlossyReflection.Brdf(ray.N, -ray.D, L, Roughness, Distribution) : diffuse * RTTools.INVPI;
 
     /// <summary>Glass (or water, diamond) of the given index of refraction (slide 38): clear, or with <paramref name="tint"/> weighting what it reflects and refracts alike.</summary>
     public static Material Glass(float ior = 1.5f, string name = "glass", Vector3? tint = null) =>
