@@ -112,13 +112,12 @@ public static partial class MitsubaLoader
             // Mitsuba keeps alpha at least 1e-4, so that 0 is a nearly perfect mirror drawn as a rough metal
             alpha = MathF.Max(alpha, Ggx.MinAlpha);
             plugin.Boolean("sample_visible", true);
-            // one-sided, as Mitsuba's roughconductor: black from behind unless wrapped in a twosided
-            Material glossy = PathTracing.Material.Glossy(plugin.Color("specular_reflectance", Vector3.One), alpha, name);
+            // all mirror and rough, and one-sided, as Mitsuba's roughconductor: black from behind unless wrapped in a twosided
             return new Material
             {
-                albedo = glossy.albedo,
-                Reflectivity = glossy.Reflectivity,
-                Roughness = glossy.Roughness,
+                albedo = plugin.Color("specular_reflectance", Vector3.One),
+                Reflectivity = 1,
+                Roughness = alpha,
                 Distribution = microfacets,
                 TwoSided = false,
                 Name = name,
