@@ -15,11 +15,21 @@ public static class Autofocus
     public static float? AtCentre(Scene scene, Camera camera)
     {
         int width = Math.Max(1, scene.DefaultWidth), height = Math.Max(1, scene.DefaultHeight);
-        Ray ray = camera.ForImage(width, height).Generate(width / 2f, height / 2f);
-        ray.Time = camera.Shutter.Open;
-        scene.Intersect(ref ray);
-        if (!ray.Hit) return null;
-        float along = Vector3.Dot(ray.I - camera.Position, camera.Forward);
+        return At(scene, camera, width, height, width / 2f, height / 2f, out _);
+    }
+
+    /// <summary>
+    /// The distance, along the view direction, to what the pinhole ray through image point (<paramref name="x"/>, <paramref name="y"/>)
+    /// of a <paramref name="width"/> by <paramref name="height"/> image meets as the shutter opens (<paramref name="hit"/>); null where
+    /// it meets nothing (the window's right click focuses there).
+    /// </summary>
+    public static float? At(Scene scene, Camera camera, int width, int height, float x, float y, out Ray hit)
+    {
+        hit = camera.ForImage(width, height).Generate(x, y);
+        hit.Time = camera.Shutter.Open;
+        scene.Intersect(ref hit);
+        if (!hit.Hit) return null;
+        float along = Vector3.Dot(hit.I - camera.Position, camera.Forward);
         return along > 0 && float.IsFinite(along) ? along : null;
     }
 }

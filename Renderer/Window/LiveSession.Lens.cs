@@ -56,13 +56,10 @@ public sealed partial class LiveSession
         lock (gate)
         {
             if (x < 0 || y < 0 || x >= width || y >= height) return false;
-            // at the instant the shutter opens, as the I probe sees the scene
-            Ray ray = camera.ForImage(width, height).Generate(x + 0.5f, y + 0.5f);
-            ray.Time = camera.Shutter.Open;
-            Scene.Intersect(ref ray);
-            float along = ray.Hit ? Vector3.Dot(ray.I - camera.Position, camera.Forward) : 0;
-            focused = along > 0 && float.IsFinite(along);
-            if (focused)
+            // the pixel's centre, at the instant the shutter opens, as the I probe sees the scene
+            float? distance = Autofocus.At(Scene, camera, width, height, x + 0.5f, y + 0.5f, out Ray ray);
+            focused = distance is not null;
+            if (distance is float along)
             {
                 camera = camera.WithLens(camera.ApertureRadius, along);
                 note = string.Create(CultureInfo.InvariantCulture,
